@@ -1,0 +1,4 @@
+urbanray_module(materials
+  SOURCES material_catalog.cpp
+  PUBLIC_DEPS urbanray::core
+)

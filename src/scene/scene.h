@@ -1,0 +1,84 @@
+// The resolved scene: what every later module (mesh, physics, renderer) reads. It is built by
+// load_scene() (scene_loader.h) from a validated description, so everything here already
+// satisfies the rules of docs/scene-format.md: positive sizes, simple counter-clockwise
+// footprints, unique building ids, known materials, sensors outside buildings.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/file_location.h"
+#include "core/vec.h"
+#include "materials/material_catalog.h"
+
+namespace urbanray::scene {
+
+struct Location {
+  double latitude_deg = 0.0;   // north positive
+  double longitude_deg = 0.0;  // east positive
+  double utc_offset_h = 0.0;   // local standard time = UTC + utc_offset_h
+  double elevation_m = 0.0;    // above sea level
+};
+
+struct Settings {
+  double patch_size_m = 1.0;  // faces are cut into patches at most this long on a side
+  std::uint64_t seed = 1;     // every random choice derives from it
+};
+
+// The ground: an axis-aligned rectangle at z = 0; building footprints are cut out of it.
+struct Ground {
+  materials::MaterialId material;
+  double x0_m = 0, y0_m = 0, x1_m = 0, y1_m = 0;  // x0 < x1, y0 < y1
+  FileLocation where;
+};
+
+// A building: a footprint extruded vertically from base_height_m to base_height_m + height_m.
+struct Building {
+  int id = 0;                    // unique in the scene
+  std::vector<Vec2> footprint_m;  // counter-clockwise seen from above, no repeated closing point
+  double base_height_m = 0.0;
+  double height_m = 0.0;         // > 0
+  // Direction of the roof's u axis, counter-clockwise from east: a box's rotation_deg, 0 for
+  // footprint buildings.
+  double roof_u_axis_deg = 0.0;
+  materials::MaterialId wall_material;
+  materials::MaterialId roof_material;
+  FileLocation where;
+
+  double top_m() const { return base_height_m + height_m; }
+};
+
+// A free-standing planar polygon; its front side is the one from which the vertices appear
+// counter-clockwise.
+struct Surface {
+  std::string name;
+  materials::MaterialId material;
+  std::vector<Vec3> polygon_m;  // planar, >= 3 vertices, no repeated closing point
+  FileLocation where;
+};
+
+enum class SensorType { plane, six_directional };
+
+struct Sensor {
+  std::string name;
+  Vec3 position_m;
+  SensorType type = SensorType::plane;
+  Vec3 normal{0, 0, 1};  // unit; the plane's facing direction (plane sensors)
+  FileLocation where;
+};
+
+struct Scene {
+  std::string name;
+  std::filesystem::path source_path;  // the scene file, for resolving relative paths
+  Location location;
+  Settings settings;
+  std::optional<Ground> ground;
+  std::vector<Building> buildings;
+  std::vector<Surface> surfaces;
+  std::vector<Sensor> sensors;
+};
+
+}  // namespace urbanray::scene
