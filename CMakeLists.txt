@@ -28,6 +28,7 @@ add_subdirectory(src/materials)
 add_subdirectory(src/scene)
 add_subdirectory(src/mesh)
 add_subdirectory(src/rt)
+add_subdirectory(src/output)
 add_subdirectory(apps/urbanray)
 
 if(URBANRAY_BUILD_TESTS)

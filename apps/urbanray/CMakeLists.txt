@@ -1,7 +1,7 @@
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-  file(GLOB URBANRAY_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-  add_executable(urbanray ${URBANRAY_CLI_SOURCES})
-  target_link_libraries(urbanray PRIVATE urbanray::scene urbanray::mesh urbanray::rt
-                        urbanray::materials urbanray::core CLI11::CLI11 nlohmann_json::nlohmann_json)
-  urbanray_target_settings(urbanray)
-endif()
+add_executable(urbanray
+  main.cpp output_path.cpp command_info.cpp command_patches.cpp command_import.cpp
+  command_run.cpp)
+target_include_directories(urbanray PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(urbanray PRIVATE urbanray::output urbanray::scene urbanray::mesh
+                      urbanray::rt urbanray::materials urbanray::core CLI11::CLI11)
+urbanray_target_settings(urbanray)

@@ -1,0 +1,60 @@
+#include "output/scene_summary.h"
+
+#include <cstdio>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace urbanray::output {
+
+SceneSummary summarize(const scene::Scene& scene, const mesh::Mesh& mesh) {
+  SceneSummary summary;
+  summary.name = scene.name;
+  summary.buildings = scene.buildings.size();
+  summary.faces = mesh.faces.size();
+  summary.patches = mesh.patches.size();
+  summary.triangles = mesh.triangle_count();
+  summary.sensors = scene.sensors.size();
+  for (const auto& patch : mesh.patches) {
+    switch (patch.kind) {
+      case mesh::SurfaceKind::wall: summary.area.wall_m2 += patch.area_m2; break;
+      case mesh::SurfaceKind::roof: summary.area.roof_m2 += patch.area_m2; break;
+      case mesh::SurfaceKind::ground: summary.area.ground_m2 += patch.area_m2; break;
+      case mesh::SurfaceKind::free: summary.area.free_m2 += patch.area_m2; break;
+    }
+  }
+  return summary;
+}
+
+std::string summary_json(const SceneSummary& summary) {
+  const nlohmann::ordered_json json = {
+      {"name", summary.name},
+      {"buildings", summary.buildings},
+      {"faces", summary.faces},
+      {"patches", summary.patches},
+      {"triangles", summary.triangles},
+      {"sensors", summary.sensors},
+      {"area_m2",
+       {{"wall", summary.area.wall_m2},
+        {"roof", summary.area.roof_m2},
+        {"ground", summary.area.ground_m2},
+        {"free", summary.area.free_m2}}},
+  };
+  return json.dump(2) + "\n";
+}
+
+std::string summary_text(const SceneSummary& summary) {
+  char areas[256];
+  std::snprintf(areas, sizeof areas, "wall %.2f  roof %.2f  ground %.2f  free %.2f",
+                summary.area.wall_m2, summary.area.roof_m2, summary.area.ground_m2,
+                summary.area.free_m2);
+  return "scene      " + summary.name + "\n" +
+         "buildings  " + std::to_string(summary.buildings) + "\n" +
+         "faces      " + std::to_string(summary.faces) + "\n" +
+         "patches    " + std::to_string(summary.patches) + "\n" +
+         "triangles  " + std::to_string(summary.triangles) + "\n" +
+         "sensors    " + std::to_string(summary.sensors) + "\n" +
+         "area_m2    " + areas + "\n";
+}
+
+}  // namespace urbanray::output

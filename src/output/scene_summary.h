@@ -1,0 +1,38 @@
+// What `urbanray info` reports: counts of buildings, faces, patches and triangles, and the
+// area of each surface kind.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "mesh/mesh.h"
+#include "scene/scene.h"
+
+namespace urbanray::output {
+
+struct AreaBySurfaceKind {
+  double wall_m2 = 0.0;
+  double roof_m2 = 0.0;
+  double ground_m2 = 0.0;
+  double free_m2 = 0.0;
+};
+
+struct SceneSummary {
+  std::string name;
+  std::size_t buildings = 0;
+  std::size_t faces = 0;
+  std::size_t patches = 0;
+  std::size_t triangles = 0;
+  std::size_t sensors = 0;
+  AreaBySurfaceKind area;  // summed over patches
+};
+
+SceneSummary summarize(const scene::Scene& scene, const mesh::Mesh& mesh);
+
+// {"name":..., "buildings":N, "faces":N, "patches":N, "triangles":N, "sensors":N,
+//  "area_m2":{"wall":A, "roof":A, "ground":A, "free":A}}
+std::string summary_json(const SceneSummary& summary);
+// Aligned lines for people.
+std::string summary_text(const SceneSummary& summary);
+
+}  // namespace urbanray::output

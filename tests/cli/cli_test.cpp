@@ -1,0 +1,184 @@
+// End-to-end tests of the urbanray command line: each runs the built executable.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result run_urbanray(const std::string& arguments) {
+  const std::string command = std::string(URBANRAY_EXECUTABLE) + " " + arguments + " 2>&1";
+  Result result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  size_t read = 0;
+  while ((read = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), read);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A scene whose areas are known exactly: two buildings, a free plate, a 100 m x 80 m ground.
+constexpr const char* kSceneXml = R"(<scene version="1" name="cli-test">
+  <location latitude_deg="57.70" longitude_deg="11.97" utc_offset_h="1" elevation_m="12"/>
+  <settings patch_size_m="2.0" seed="1"/>
+  <ground material="asphalt" x0_m="-50" y0_m="-40" x1_m="50" y1_m="40"/>
+  <buildings>
+    <building id="1" x_m="0" y_m="0" length_m="20" width_m="10" height_m="30"/>
+    <building id="2" height_m="12"><footprint>30,0 50,0 50,15 30,15</footprint></building>
+  </buildings>
+  <surfaces>
+    <surface name="plate" material="black"><polygon>0,-20,1 1,-20,1 1,-19,1 0,-19,1</polygon></surface>
+  </surfaces>
+</scene>
+)";
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("urbanray_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    scene_ = dir_ / "scene.xml";
+    std::ofstream(scene_) << kSceneXml;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path dir_;
+  fs::path scene_;
+};
+
+TEST_F(Cli, VersionAndHelp) {
+  const auto version = run_urbanray("--version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_NE(version.output.find("urbanray 0."), std::string::npos) << version.output;
+
+  const auto help = run_urbanray("--help");
+  EXPECT_EQ(help.exit_code, 0);
+  for (const char* command : {"info", "patches", "import", "run"}) {
+    EXPECT_NE(help.output.find(command), std::string::npos) << command;
+  }
+  const auto info_help = run_urbanray("info --help");
+  EXPECT_EQ(info_help.exit_code, 0);
+  EXPECT_NE(info_help.output.find("--json"), std::string::npos);
+}
+
+TEST_F(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(run_urbanray("").exit_code, 2);
+  EXPECT_EQ(run_urbanray("frobnicate").exit_code, 2);
+  EXPECT_EQ(run_urbanray("info").exit_code, 2);
+  EXPECT_EQ(run_urbanray("info " + scene_.string() + " --no-such-flag").exit_code, 2);
+}
+
+TEST_F(Cli, InfoJsonHasCountsAndAnalyticAreas) {
+  const auto result = run_urbanray("info --json " + scene_.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto json = nlohmann::json::parse(result.output);
+  EXPECT_EQ(json.at("buildings").get<int>(), 2);
+  // 4 + 4 walls, 2 roofs, 1 free surface, 1 ground.
+  EXPECT_EQ(json.at("faces").get<int>(), 12);
+  EXPECT_GT(json.at("patches").get<int>(), 0);
+  EXPECT_GE(json.at("triangles").get<int>(), json.at("patches").get<int>());
+  const auto& area = json.at("area_m2");
+  EXPECT_NEAR(area.at("wall").get<double>(), 2 * (20 + 10) * 30 + 2 * (20 + 15) * 12, 1e-6);
+  EXPECT_NEAR(area.at("roof").get<double>(), 20 * 10 + 20 * 15, 1e-6);
+  EXPECT_NEAR(area.at("ground").get<double>(), 100 * 80 - 20 * 10 - 20 * 15, 1e-6);
+  EXPECT_NEAR(area.at("free").get<double>(), 1.0, 1e-9);
+}
+
+TEST_F(Cli, PatchesCsvHasHeaderAndOneRowPerPatch) {
+  const auto csv_path = dir_ / "patches.csv";
+  const auto result = run_urbanray("patches " + scene_.string() + " -o " + csv_path.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto info = nlohmann::json::parse(run_urbanray("info --json " + scene_.string()).output);
+  std::istringstream csv(read_file(csv_path));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "patch_id,building_id,surface,face_id,cx_m,cy_m,cz_m,nx,ny,nz,area_m2,material");
+  int rows = 0;
+  double area_m2 = 0.0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    const auto last_comma = line.rfind(',');
+    const auto area_comma = line.rfind(',', last_comma - 1);
+    area_m2 += std::stod(line.substr(area_comma + 1, last_comma - area_comma - 1));
+  }
+  EXPECT_EQ(rows, info.at("patches").get<int>());
+  EXPECT_NEAR(area_m2, 2640 + 500 + (8000 - 500) + 1, 1e-6);
+}
+
+TEST_F(Cli, BadSceneExitsWithTwoNamesTheLocationAndWritesNothing) {
+  const auto bad = dir_ / "bad.xml";
+  std::ofstream(bad) << "<scene version=\"1\" name=\"bad\">\n  <settings patch_sise_m=\"1\"/>\n</scene>\n";
+  const auto csv_path = dir_ / "out.csv";
+  const auto result = run_urbanray("patches " + bad.string() + " -o " + csv_path.string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find(bad.string() + ":2:3"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("patch_sise_m"), std::string::npos) << result.output;
+  EXPECT_FALSE(fs::exists(csv_path));
+
+  const auto missing = run_urbanray("info " + (dir_ / "missing.xml").string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("missing.xml"), std::string::npos) << missing.output;
+}
+
+TEST_F(Cli, RunWritesItsResultsFolder) {
+  const auto out = dir_ / "results";
+  const auto result = run_urbanray("run " + scene_.string() + " --out " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_EQ(summary.at("buildings").get<int>(), 2);
+  EXPECT_NE(read_file(out / "patches.csv").find("patch_id,building_id,surface"), std::string::npos);
+}
+
+TEST_F(Cli, RunWithUnbuiltBackendListsTheBuiltOnesAndCreatesNoFolder) {
+  const auto out = dir_ / "results";
+  const auto result =
+      run_urbanray("run " + scene_.string() + " --out " + out.string() + " --backend optix");
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("optix"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("brute_force"), std::string::npos) << result.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, ImportQuicWritesALoadableScene) {
+  const auto imported = dir_ / "imported.xml";
+  const auto result = run_urbanray("import quic " URBANRAY_TEST_DATA_DIR "/scene/QU_buildings.inp -o " +
+                                   imported.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto info = run_urbanray("info --json " + imported.string());
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_GT(nlohmann::json::parse(info.output).at("buildings").get<int>(), 0);
+}
+
+TEST_F(Cli, BundledExampleRuns) {
+  const auto result =
+      run_urbanray("info --json " URBANRAY_EXAMPLES_DIR "/two-buildings/scene.xml");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_EQ(nlohmann::json::parse(result.output).at("buildings").get<int>(), 2);
+}
+
+}  // namespace
