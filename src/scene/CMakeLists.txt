@@ -1,4 +1,18 @@
-# Placeholder until the module's sources land: header-only.
-add_library(urbanray_scene INTERFACE)
-add_library(urbanray::scene ALIAS urbanray_scene)
-target_include_directories(urbanray_scene INTERFACE ${PROJECT_SOURCE_DIR}/src)
+# The scene module: scene files (docs/scene-format.md) and QUIC QU_buildings.inp -> Scene.
+urbanray_module(scene
+  SOURCES
+    building_builder.cpp
+    element_reader.cpp
+    footprint.cpp
+    material_lookup.cpp
+    number_parsing.cpp
+    planar_polygon.cpp
+    quic_buildings_file.cpp
+    quic_import.cpp
+    scene_builder.cpp
+    scene_description_reader.cpp
+    scene_loader.cpp
+    xml_source.cpp
+  PUBLIC_DEPS urbanray::core urbanray::materials
+  PRIVATE_DEPS pugixml::pugixml
+)

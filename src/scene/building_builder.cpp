@@ -1,0 +1,133 @@
+#include "scene/building_builder.h"
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/input_error.h"
+#include "scene/footprint.h"
+#include "scene/material_lookup.h"
+
+namespace urbanray::scene {
+namespace {
+
+double positive_metres(const Located<double>& value, const char* attribute) {
+  if (!(value.value > 0)) {
+    throw InputError(value.where,
+                     value.label + ": " + attribute + " must be a positive number of metres");
+  }
+  return value.value;
+}
+
+std::string joined_names(const std::vector<std::string>& names) {
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) text += i + 1 == names.size() ? " and " : ", ";
+    text += names[i];
+  }
+  return text;
+}
+
+}  // namespace
+
+Building build_building(const BuildingDescription& description) {
+  const materials::MaterialCatalog& catalog = materials::MaterialCatalog::builtin();
+  Building building;
+  building.where = description.where;
+
+  // Step 1: id, sizes, materials.
+  if (description.id.value < 0 || description.id.value > std::numeric_limits<int>::max()) {
+    throw InputError(description.id.where,
+                     description.id.label + ": id must be a non-negative integer (at most " +
+                         std::to_string(std::numeric_limits<int>::max()) + ")");
+  }
+  building.id = static_cast<int>(description.id.value);
+  building.height_m = positive_metres(description.height_m, "height_m");
+  if (description.base_height_m) {
+    if (description.base_height_m->value < 0) {
+      throw InputError(description.base_height_m->where,
+                       description.base_height_m->label +
+                           ": base_height_m must be zero or a positive number of metres");
+    }
+    building.base_height_m = description.base_height_m->value;
+  }
+  building.wall_material = lookup_material(description.material, catalog.default_wall());
+  building.roof_material = lookup_material(description.roof_material, catalog.default_roof());
+
+  // Step 2: the geometry, a box or a footprint but not both.
+  struct BoxAttribute {
+    const char* name;
+    const std::optional<Located<double>>& value;
+  };
+  const BoxAttribute box_attributes[] = {{"x_m", description.x_m},
+                                         {"y_m", description.y_m},
+                                         {"length_m", description.length_m},
+                                         {"width_m", description.width_m},
+                                         {"rotation_deg", description.rotation_deg}};
+  std::vector<std::string> given, missing;
+  for (const BoxAttribute& attribute : box_attributes) {
+    if (attribute.value) {
+      given.emplace_back(attribute.name);
+    } else if (std::string_view(attribute.name) != "rotation_deg") {
+      missing.emplace_back(attribute.name);
+    }
+  }
+  if (description.footprint) {
+    if (!given.empty()) {
+      throw InputError(description.where,
+                       description.label +
+                           ": a building is either a box (x_m, y_m, length_m, "
+                           "width_m, rotation_deg) or a <footprint>, not both; found " +
+                           joined_names(given) + " and a <footprint>");
+    }
+    std::vector<Vec2> points;
+    for (const auto& point : description.footprint->points) points.push_back(point.value);
+    building.footprint_m =
+        normalised_footprint(points, description.footprint->where, "<footprint>");
+    building.roof_u_axis_deg = 0;
+    return building;
+  }
+  if (given.empty()) {
+    throw InputError(description.where, description.label +
+                                            ": no geometry; expected either the box attributes "
+                                            "x_m, y_m, length_m, width_m or a <footprint> child");
+  }
+  if (!missing.empty()) {
+    throw InputError(description.where, description.label +
+                                            ": a box building needs x_m, y_m, length_m and "
+                                            "width_m; missing " +
+                                            joined_names(missing) +
+                                            " (or give a <footprint> child instead)");
+  }
+  const double length_m = positive_metres(*description.length_m, "length_m");
+  const double width_m = positive_metres(*description.width_m, "width_m");
+  const double rotation_deg = description.rotation_deg ? description.rotation_deg->value : 0.0;
+  building.footprint_m = box_footprint({description.x_m->value, description.y_m->value}, length_m,
+                                       width_m, rotation_deg);
+  building.roof_u_axis_deg = rotation_deg;
+  return building;
+}
+
+Building build_quic_building(const QuicBuilding& quic) {
+  const materials::MaterialCatalog& catalog = materials::MaterialCatalog::builtin();
+  Building building;
+  building.id = quic.id;
+  building.where = quic.where;
+  building.height_m = quic.height_m;
+  building.base_height_m = quic.base_height_m;
+  building.wall_material = catalog.default_wall();
+  building.roof_material = catalog.default_roof();
+  if (quic.geometry == QuicGeometry::polygon) {
+    building.footprint_m = normalised_footprint(quic.nodes_m, quic.nodes_where,
+                                                "QUIC building " + std::to_string(quic.id));
+    building.roof_u_axis_deg = 0;
+  } else {
+    // Elliptical buildings (geometry 2) are read as their bounding box.
+    building.footprint_m =
+        box_footprint(quic_box_corner(quic), quic.length_m, quic.width_m, quic.rotation_deg);
+    building.roof_u_axis_deg = quic.rotation_deg;
+  }
+  return building;
+}
+
+}  // namespace urbanray::scene

@@ -1,0 +1,222 @@
+#include "scene/scene_builder.h"
+
+#include <filesystem>
+#include <map>
+
+#include "core/input_error.h"
+#include "scene/building_builder.h"
+#include "scene/footprint.h"
+#include "scene/material_lookup.h"
+#include "scene/number_parsing.h"
+#include "scene/planar_polygon.h"
+#include "scene/quic_buildings_file.h"
+
+namespace urbanray::scene {
+namespace {
+
+double in_range(const std::optional<Located<double>>& value, const char* attribute, double low,
+                double high, const char* unit) {
+  if (!value) return 0.0;
+  if (value->value < low || value->value > high) {
+    throw InputError(value->where, value->label + ": " + attribute + " must be within [" +
+                                       format_number(low) + ", " + format_number(high) + "] " +
+                                       unit);
+  }
+  return value->value;
+}
+
+void require_name(const Located<std::string>& name) {
+  if (name.value.empty()) throw InputError(name.where, name.label + ": name must not be empty");
+}
+
+Location build_location(const std::optional<LocationDescription>& description) {
+  Location location;
+  if (!description) return location;
+  location.latitude_deg = in_range(description->latitude_deg, "latitude_deg", -90, 90, "degrees");
+  location.longitude_deg =
+      in_range(description->longitude_deg, "longitude_deg", -180, 180, "degrees");
+  location.utc_offset_h = in_range(description->utc_offset_h, "utc_offset_h", -12, 14, "hours");
+  if (description->elevation_m) location.elevation_m = description->elevation_m->value;
+  return location;
+}
+
+Settings build_settings(const std::optional<SettingsDescription>& description) {
+  Settings settings;
+  if (!description) return settings;
+  if (const auto& patch = description->patch_size_m) {
+    if (!(patch->value > 0)) {
+      throw InputError(patch->where,
+                       patch->label + ": patch_size_m must be a positive number of metres");
+    }
+    settings.patch_size_m = patch->value;
+  }
+  if (description->seed) settings.seed = description->seed->value;
+  return settings;
+}
+
+Ground build_ground(const GroundDescription& description) {
+  Ground ground;
+  ground.where = description.where;
+  ground.material =
+      lookup_material(description.material, materials::MaterialCatalog::builtin().default_ground());
+  const auto require_greater = [](const Located<double>& high, const char* high_name,
+                                  const Located<double>& low, const char* low_name) {
+    if (!(high.value > low.value)) {
+      throw InputError(high.where, high.label + ": " + high_name + " must be greater than " +
+                                       low_name + " (" + low.text + ")");
+    }
+  };
+  require_greater(description.x1_m, "x1_m", description.x0_m, "x0_m");
+  require_greater(description.y1_m, "y1_m", description.y0_m, "y0_m");
+  ground.x0_m = description.x0_m.value;
+  ground.y0_m = description.y0_m.value;
+  ground.x1_m = description.x1_m.value;
+  ground.y1_m = description.y1_m.value;
+  return ground;
+}
+
+// The buildings of <buildings>: its <building> children, then those of its QUIC file.
+std::vector<Building> build_buildings(const SceneDescription& scene,
+                                      std::vector<std::string>* warnings) {
+  std::vector<Building> buildings;
+  std::vector<std::string> labels;  // how each building is named in messages
+  if (!scene.buildings) return buildings;
+  for (const BuildingDescription& description : scene.buildings->buildings) {
+    buildings.push_back(build_building(description));
+    labels.push_back(description.label);
+  }
+  if (const auto& quic = scene.buildings->quic) {
+    if (quic->value.empty()) {
+      throw InputError(quic->where, quic->label + ": quic must name a QU_buildings.inp file");
+    }
+    const std::filesystem::path resolved =
+        std::filesystem::path(scene.path).parent_path() / quic->value;
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(resolved, error)) {
+      throw InputError(quic->where,
+                       quic->label + ": QUIC buildings file not found: " + resolved.string());
+    }
+    const QuicBuildingsFile file = read_quic_buildings(resolved);
+    for (const QuicBuilding& building : file.buildings) {
+      buildings.push_back(build_quic_building(building));
+      labels.push_back("QUIC building " + std::to_string(building.id));
+    }
+    if (file.canopies_skipped > 0 && warnings) {
+      warnings->push_back(file.path + ": skipped " + std::to_string(file.canopies_skipped) +
+                          " canopy building(s) (Building Type 2, vegetation): urbanray models "
+                          "solid buildings only");
+    }
+  }
+  // Ids are unique across the scene, QUIC buildings included.
+  std::map<int, std::size_t> by_id;
+  for (std::size_t i = 0; i < buildings.size(); ++i) {
+    const Building& building = buildings[i];
+    const auto [it, inserted] = by_id.emplace(building.id, i);
+    if (!inserted) {
+      throw InputError(building.where, labels[i] + ": duplicate building id " +
+                                           std::to_string(building.id) + " (first defined at " +
+                                           buildings[it->second].where.to_string() + ")");
+    }
+  }
+  return buildings;
+}
+
+std::vector<Surface> build_surfaces(const std::vector<SurfaceDescription>& descriptions) {
+  std::vector<Surface> surfaces;
+  std::map<std::string, FileLocation> by_name;
+  for (const SurfaceDescription& description : descriptions) {
+    require_name(description.name);
+    if (const auto [it, inserted] = by_name.emplace(description.name.value, description.where);
+        !inserted) {
+      throw InputError(description.where, description.name.label + ": duplicate surface name '" +
+                                              description.name.value + "' (first defined at " +
+                                              it->second.to_string() + ")");
+    }
+    Surface surface;
+    surface.name = description.name.value;
+    surface.where = description.where;
+    surface.material = lookup_material(description.material,
+                                       materials::MaterialCatalog::builtin().default_surface());
+    std::vector<Vec3> points;
+    for (const auto& point : description.polygon.points) points.push_back(point.value);
+    surface.polygon_m = validated_surface_polygon(points, description.polygon.where, "<polygon>");
+    surfaces.push_back(std::move(surface));
+  }
+  return surfaces;
+}
+
+std::string position_text(Vec3 p) {
+  return format_number(p.x) + "," + format_number(p.y) + "," + format_number(p.z);
+}
+
+std::vector<Sensor> build_sensors(const std::vector<SensorDescription>& descriptions,
+                                  const std::vector<Building>& buildings) {
+  std::vector<Sensor> sensors;
+  std::map<std::string, FileLocation> by_name;
+  for (const SensorDescription& description : descriptions) {
+    require_name(description.name);
+    if (const auto [it, inserted] = by_name.emplace(description.name.value, description.where);
+        !inserted) {
+      throw InputError(description.where, description.name.label + ": duplicate sensor name '" +
+                                              description.name.value + "' (first defined at " +
+                                              it->second.to_string() + ")");
+    }
+    Sensor sensor;
+    sensor.name = description.name.value;
+    sensor.where = description.where;
+    sensor.position_m = {description.x_m.value, description.y_m.value, description.z_m.value};
+
+    // Step 1: the type, and the normal that only plane sensors take.
+    if (description.type && description.type->value == "six_directional") {
+      sensor.type = SensorType::six_directional;
+    } else if (description.type && description.type->value != "plane") {
+      throw InputError(description.type->where,
+                       description.type->label + ": unknown sensor type '" +
+                           description.type->value + "'; valid: plane, six_directional");
+    }
+    if (const auto& normal = description.normal) {
+      if (sensor.type == SensorType::six_directional) {
+        throw InputError(normal->where, normal->label +
+                                            ": a six_directional sensor takes no "
+                                            "normal; remove it or use type=\"plane\"");
+      }
+      if (length(normal->value) == 0) {
+        throw InputError(normal->where, normal->label + ": normal must be a nonzero vector");
+      }
+      sensor.normal = normalize(normal->value);
+    }
+
+    // Step 2: not inside a building (on its surface is fine).
+    const Vec3& p = sensor.position_m;
+    for (const Building& building : buildings) {
+      if (p.z > building.base_height_m && p.z < building.top_m() &&
+          strictly_inside(building.footprint_m, {p.x, p.y})) {
+        throw InputError(description.where,
+                         description.name.label + ": the sensor at " + position_text(p) +
+                             " is inside building " + std::to_string(building.id) +
+                             " (defined at " + building.where.to_string() +
+                             "); expected a position outside every building or on its surface");
+      }
+    }
+    sensors.push_back(std::move(sensor));
+  }
+  return sensors;
+}
+
+}  // namespace
+
+Scene build_scene(const SceneDescription& description, std::vector<std::string>* warnings) {
+  Scene scene;
+  require_name(description.name);
+  scene.name = description.name.value;
+  scene.source_path = description.path;
+  scene.location = build_location(description.location);
+  scene.settings = build_settings(description.settings);
+  if (description.ground) scene.ground = build_ground(*description.ground);
+  scene.buildings = build_buildings(description, warnings);
+  scene.surfaces = build_surfaces(description.surfaces);
+  scene.sensors = build_sensors(description.sensors, scene.buildings);
+  return scene;
+}
+
+}  // namespace urbanray::scene

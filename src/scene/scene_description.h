@@ -1,0 +1,100 @@
+// Stage 2 of scene loading: the scene file as typed values, each keeping where it was written.
+// Syntax and types are checked here (every number parsed, no unknown element or attribute);
+// meaning (positive sizes, known materials, simple footprints, unique ids) is checked when the
+// description is instantiated (scene_builder.h). Optional attributes that were not given are
+// nullopt, so the builder applies the defaults documented in docs/scene-format.md.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/file_location.h"
+#include "core/vec.h"
+
+namespace urbanray::scene {
+
+// A value as written in the file: the parsed value, its text, where the text is and how to
+// name it in a message: `<building height_m="-3">` for an attribute, `<footprint>` for a
+// point of a point list.
+template <typename T>
+struct Located {
+  T value{};
+  std::string text;
+  FileLocation where;
+  std::string label;
+};
+
+struct LocationDescription {
+  FileLocation where;
+  std::optional<Located<double>> latitude_deg, longitude_deg, utc_offset_h, elevation_m;
+};
+
+struct SettingsDescription {
+  FileLocation where;
+  std::optional<Located<double>> patch_size_m;
+  std::optional<Located<std::uint64_t>> seed;
+};
+
+struct GroundDescription {
+  FileLocation where;
+  std::optional<Located<std::string>> material;
+  Located<double> x0_m, y0_m, x1_m, y1_m;
+};
+
+// A <footprint> ("x,y x,y ...") or <polygon> ("x,y,z x,y,z ...") as written: points in order,
+// possibly with the closing point repeated.
+template <typename Point>
+struct PointListDescription {
+  FileLocation where;
+  std::vector<Located<Point>> points;
+};
+
+struct BuildingDescription {
+  FileLocation where;
+  std::string label;  // `<building id="7">` (or `<building>` when the id did not parse)
+  Located<std::int64_t> id;
+  Located<double> height_m;
+  // Box buildings: x_m, y_m, length_m, width_m (and rotation_deg).
+  std::optional<Located<double>> x_m, y_m, length_m, width_m, rotation_deg;
+  std::optional<Located<double>> base_height_m;
+  std::optional<Located<std::string>> material, roof_material;
+  std::optional<PointListDescription<Vec2>> footprint;
+};
+
+struct BuildingsDescription {
+  FileLocation where;
+  std::optional<Located<std::string>> quic;  // path of a QU_buildings.inp, relative to the scene
+  std::vector<BuildingDescription> buildings;
+};
+
+struct SurfaceDescription {
+  FileLocation where;
+  Located<std::string> name;
+  std::optional<Located<std::string>> material;
+  PointListDescription<Vec3> polygon;
+};
+
+struct SensorDescription {
+  FileLocation where;
+  Located<std::string> name;
+  Located<double> x_m, y_m, z_m;
+  std::optional<Located<std::string>> type;
+  std::optional<Located<Vec3>> normal;
+};
+
+struct SceneDescription {
+  std::string path;  // the scene file as the user named it
+  FileLocation where;
+  Located<std::string> version;
+  Located<std::string> name;
+  std::optional<LocationDescription> location;
+  std::optional<SettingsDescription> settings;
+  std::optional<GroundDescription> ground;
+  std::optional<BuildingsDescription> buildings;
+  std::vector<SurfaceDescription> surfaces;
+  std::vector<SensorDescription> sensors;
+};
+
+}  // namespace urbanray::scene

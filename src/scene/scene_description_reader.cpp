@@ -1,0 +1,236 @@
+#include "scene/scene_description_reader.h"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "core/input_error.h"
+#include "scene/element_reader.h"
+#include "scene/number_parsing.h"
+
+namespace urbanray::scene {
+namespace {
+
+constexpr std::string_view kSupportedVersions = "1";
+
+std::string point_form(int dimensions) { return dimensions == 2 ? "\"x,y\"" : "\"x,y,z\""; }
+
+// The comma-separated pieces of a word and their offsets in it.
+std::vector<Word> split_at_commas(std::string_view word) {
+  std::vector<Word> pieces;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = word.find(',', start);
+    const std::size_t end = comma == std::string_view::npos ? word.size() : comma;
+    pieces.push_back({word.substr(start, end - start), start});
+    if (comma == std::string_view::npos) return pieces;
+    start = comma + 1;
+  }
+}
+
+// "x,y x,y ..." (Dimensions 2) or "x,y,z x,y,z ..." (3): points separated by blanks, the
+// coordinates of one point by commas without blanks.
+template <typename Point, int Dimensions>
+PointListDescription<Point> read_point_list(const XmlSource& source, ElementReader& reader) {
+  PointListDescription<Point> list;
+  list.where = reader.location();
+  const std::vector<TextSpan> spans = reader.text();
+  reader.finish();
+  const std::string label = element_label(reader.name());
+  for (const TextSpan& span : spans) {
+    for (const Word& word : split_at_blanks(span.text)) {
+      const std::string head = label + ": point " + std::to_string(list.points.size() + 1) + ": ";
+      const FileLocation where = source.location_at(span.offset + word.offset);
+      const std::vector<Word> pieces = split_at_commas(word.text);
+      const bool well_formed =
+          pieces.size() == Dimensions &&
+          std::none_of(pieces.begin(), pieces.end(), [](const Word& p) { return p.text.empty(); });
+      if (!well_formed) {
+        throw InputError(where, head + "expected " + point_form(Dimensions) + ", got '" +
+                                    std::string(word.text) + "'");
+      }
+      double coordinates[Dimensions] = {};
+      for (int k = 0; k < Dimensions; ++k) {
+        const auto value = parse_finite_double(pieces[k].text);
+        if (!value) {
+          throw InputError(source.location_at(span.offset + word.offset + pieces[k].offset),
+                           head + number_error(pieces[k].text));
+        }
+        coordinates[k] = *value;
+      }
+      Point point;
+      if constexpr (Dimensions == 2) {
+        point = Point{coordinates[0], coordinates[1]};
+      } else {
+        point = Point{coordinates[0], coordinates[1], coordinates[2]};
+      }
+      list.points.push_back(Located<Point>{point, std::string(word.text), where, label});
+    }
+  }
+  return list;
+}
+
+LocationDescription read_location(const XmlSource& source, pugi::xml_node node) {
+  ElementReader reader(source, node);
+  LocationDescription location;
+  location.where = reader.location();
+  location.latitude_deg = reader.optional_attribute<double>("latitude_deg");
+  location.longitude_deg = reader.optional_attribute<double>("longitude_deg");
+  location.utc_offset_h = reader.optional_attribute<double>("utc_offset_h");
+  location.elevation_m = reader.optional_attribute<double>("elevation_m");
+  reader.finish();
+  return location;
+}
+
+SettingsDescription read_settings(const XmlSource& source, pugi::xml_node node) {
+  ElementReader reader(source, node);
+  SettingsDescription settings;
+  settings.where = reader.location();
+  settings.patch_size_m = reader.optional_attribute<double>("patch_size_m");
+  settings.seed = reader.optional_attribute<std::uint64_t>("seed");
+  reader.finish();
+  return settings;
+}
+
+GroundDescription read_ground(const XmlSource& source, pugi::xml_node node) {
+  ElementReader reader(source, node);
+  GroundDescription ground;
+  ground.where = reader.location();
+  ground.material = reader.optional_attribute<std::string>("material");
+  ground.x0_m = reader.required_attribute<double>("x0_m");
+  ground.y0_m = reader.required_attribute<double>("y0_m");
+  ground.x1_m = reader.required_attribute<double>("x1_m");
+  ground.y1_m = reader.required_attribute<double>("y1_m");
+  reader.finish();
+  return ground;
+}
+
+BuildingDescription read_building(const XmlSource& source, pugi::xml_node node) {
+  ElementReader reader(source, node);
+  BuildingDescription building;
+  building.where = reader.location();
+  building.id = reader.required_attribute<std::int64_t>("id");
+  building.x_m = reader.optional_attribute<double>("x_m");
+  building.y_m = reader.optional_attribute<double>("y_m");
+  building.length_m = reader.optional_attribute<double>("length_m");
+  building.width_m = reader.optional_attribute<double>("width_m");
+  building.height_m = reader.required_attribute<double>("height_m");
+  building.rotation_deg = reader.optional_attribute<double>("rotation_deg");
+  building.base_height_m = reader.optional_attribute<double>("base_height_m");
+  building.material = reader.optional_attribute<std::string>("material");
+  building.roof_material = reader.optional_attribute<std::string>("roof_material");
+  const auto footprint = reader.optional_child("footprint");
+  reader.finish();
+  building.label = attribute_label("building", "id", building.id.text);
+  if (footprint) {
+    ElementReader footprint_reader(source, *footprint);
+    building.footprint = read_point_list<Vec2, 2>(source, footprint_reader);
+  }
+  return building;
+}
+
+BuildingsDescription read_buildings(const XmlSource& source, pugi::xml_node node) {
+  ElementReader reader(source, node);
+  BuildingsDescription buildings;
+  buildings.where = reader.location();
+  buildings.quic = reader.optional_attribute<std::string>("quic");
+  const auto children = reader.children("building");
+  reader.finish();
+  for (const pugi::xml_node child : children) {
+    buildings.buildings.push_back(read_building(source, child));
+  }
+  return buildings;
+}
+
+SurfaceDescription read_surface(const XmlSource& source, pugi::xml_node node) {
+  ElementReader reader(source, node);
+  SurfaceDescription surface;
+  surface.where = reader.location();
+  surface.name = reader.required_attribute<std::string>("name");
+  surface.material = reader.optional_attribute<std::string>("material");
+  const pugi::xml_node polygon = reader.required_child("polygon");
+  reader.finish();
+  ElementReader polygon_reader(source, polygon);
+  surface.polygon = read_point_list<Vec3, 3>(source, polygon_reader);
+  return surface;
+}
+
+SensorDescription read_sensor(const XmlSource& source, pugi::xml_node node) {
+  ElementReader reader(source, node);
+  SensorDescription sensor;
+  sensor.where = reader.location();
+  sensor.name = reader.required_attribute<std::string>("name");
+  sensor.x_m = reader.required_attribute<double>("x_m");
+  sensor.y_m = reader.required_attribute<double>("y_m");
+  sensor.z_m = reader.required_attribute<double>("z_m");
+  sensor.type = reader.optional_attribute<std::string>("type");
+  sensor.normal = reader.optional_attribute<Vec3>("normal");
+  reader.finish();
+  return sensor;
+}
+
+// <surfaces> and <sensors>: lists of one kind of child.
+template <typename Description>
+std::vector<Description> read_list(const XmlSource& source, pugi::xml_node node, const char* child,
+                                   Description (*read_child)(const XmlSource&, pugi::xml_node)) {
+  ElementReader reader(source, node);
+  const auto children = reader.children(child);
+  reader.finish();
+  std::vector<Description> items;
+  for (const pugi::xml_node item : children) items.push_back(read_child(source, item));
+  return items;
+}
+
+}  // namespace
+
+SceneDescription read_scene_description(const XmlSource& source) {
+  // Step 1: exactly one root element, <scene>.
+  pugi::xml_node root;
+  for (const pugi::xml_node node : source.document().children()) {
+    if (node.type() != pugi::node_element) continue;
+    if (root) {
+      throw InputError(source.location_of(node), element_label(node.name()) +
+                                                     ": a second root element; a scene file holds "
+                                                     "one root element <scene>");
+    }
+    root = node;
+  }
+  if (!root) {
+    throw InputError(FileLocation{source.path(), 1, 1}, "no root element; expected <scene>");
+  }
+  if (std::string_view(root.name()) != "scene") {
+    throw InputError(source.location_of(root),
+                     element_label(root.name()) + ": unknown root element; expected <scene>");
+  }
+
+  // Step 2: the version decides the schema of everything else, so it is checked first.
+  ElementReader reader(source, root);
+  SceneDescription scene;
+  scene.path = source.path();
+  scene.where = reader.location();
+  scene.version = reader.required_attribute<std::string>("version");
+  if (root.attribute("version") && scene.version.value != kSupportedVersions) {
+    throw InputError(scene.version.where, scene.version.label + ": unsupported scene version '" +
+                                              scene.version.value +
+                                              "'; supported: " + std::string(kSupportedVersions));
+  }
+  scene.name = reader.required_attribute<std::string>("name");
+  const auto location = reader.optional_child("location");
+  const auto settings = reader.optional_child("settings");
+  const auto ground = reader.optional_child("ground");
+  const auto buildings = reader.optional_child("buildings");
+  const auto surfaces = reader.optional_child("surfaces");
+  const auto sensors = reader.optional_child("sensors");
+  reader.finish();
+
+  // Step 3: the children, in the order of the format.
+  if (location) scene.location = read_location(source, *location);
+  if (settings) scene.settings = read_settings(source, *settings);
+  if (ground) scene.ground = read_ground(source, *ground);
+  if (buildings) scene.buildings = read_buildings(source, *buildings);
+  if (surfaces) scene.surfaces = read_list(source, *surfaces, "surface", &read_surface);
+  if (sensors) scene.sensors = read_list(source, *sensors, "sensor", &read_sensor);
+  return scene;
+}
+
+}  // namespace urbanray::scene

@@ -1,0 +1,24 @@
+#include "scene/scene_loader.h"
+
+#include <iostream>
+
+#include "scene/scene_builder.h"
+#include "scene/scene_description_reader.h"
+#include "scene/xml_source.h"
+
+namespace urbanray::scene {
+
+Scene load_scene(const std::filesystem::path& scene_xml, std::vector<std::string>& warnings) {
+  const XmlSource source(scene_xml);
+  const SceneDescription description = read_scene_description(source);
+  return build_scene(description, &warnings);
+}
+
+Scene load_scene(const std::filesystem::path& scene_xml) {
+  std::vector<std::string> warnings;
+  Scene scene = load_scene(scene_xml, warnings);
+  for (const std::string& warning : warnings) std::cerr << "warning: " << warning << '\n';
+  return scene;
+}
+
+}  // namespace urbanray::scene

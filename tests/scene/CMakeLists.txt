@@ -1,0 +1,10 @@
+urbanray_test(urbanray_scene_tests
+  SOURCES
+    footprint_test.cpp
+    quic_import_test.cpp
+    quic_reader_test.cpp
+    scene_errors_test.cpp
+    scene_geometry_errors_test.cpp
+    scene_loader_test.cpp
+    scene_test_support.cpp
+  DEPS urbanray::scene)
