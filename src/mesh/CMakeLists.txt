@@ -1,4 +1,13 @@
-# Placeholder until the module's sources land: header-only.
-add_library(urbanray_mesh INTERFACE)
-add_library(urbanray::mesh ALIAS urbanray_mesh)
-target_include_directories(urbanray_mesh INTERFACE ${PROJECT_SOURCE_DIR}/src)
+urbanray_module(mesh
+  SOURCES
+    surface_kind.cpp
+    polygon.cpp
+    patch_grid.cpp
+    face_builder.cpp
+    slab_decomposition.cpp
+    trapezoid_clip.cpp
+    face_patcher.cpp
+    mesh.cpp
+  PUBLIC_DEPS urbanray::core urbanray::materials
+  PRIVATE_DEPS TBB::tbb
+)

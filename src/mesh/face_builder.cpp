@@ -1,0 +1,184 @@
+#include "mesh/face_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/check.h"
+#include "core/input_error.h"
+#include "mesh/patch_grid.h"
+#include "mesh/polygon.h"
+#include "mesh/slab_decomposition.h"
+
+namespace urbanray::mesh {
+namespace {
+
+constexpr Vec3 kEast{1.0, 0.0, 0.0};
+constexpr Vec3 kUp{0.0, 0.0, 1.0};
+
+// Frames whose outline is given in world coordinates get their origin at the corner
+// (min u, min v) of the outline's bounding box: the ring is shifted by that corner, which
+// makes the ring's minima exactly 0 and its maxima exactly the extent.
+struct RingInFrame {
+  std::vector<Vec2> ring;
+  Vec2 min;
+  Vec2 extent;
+};
+RingInFrame shift_to_bounding_box(std::vector<Vec2> ring) {
+  Vec2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  Vec2 hi{-lo.x, -lo.y};
+  for (const Vec2& p : ring) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  }
+  for (Vec2& p : ring) p = p - lo;
+  return {std::move(ring), lo, hi - lo};
+}
+
+std::vector<Vec2> rectangle(Vec2 extent) {
+  return {{0.0, 0.0}, {extent.x, 0.0}, {extent.x, extent.y}, {0.0, extent.y}};
+}
+
+// A wall over footprint edge a -> b: u along the edge, v up, normal = cross(u, v), which
+// points out of a counter-clockwise footprint (to the right of a -> b seen from above).
+Face wall_face(const scene::Building& building, Vec2 a, Vec2 b) {
+  const Vec2 along = b - a;
+  const double length_m = length(along);
+  Face face;
+  face.kind = SurfaceKind::wall;
+  face.building_id = building.id;
+  face.material = building.wall_material;
+  face.frame.u_axis = {along.x / length_m, along.y / length_m, 0.0};
+  face.frame.v_axis = kUp;
+  face.frame.normal = cross(face.frame.u_axis, face.frame.v_axis);
+  face.frame.origin = {a.x, a.y, building.base_height_m};
+  face.extent_m = {length_m, building.height_m};
+  face.outline.included.push_back(rectangle(face.extent_m));
+  face.area_m2 = length_m * building.height_m;
+  return face;
+}
+
+// The roof: normal up, u at roof_u_axis_deg counter-clockwise from east, v 90 degrees
+// counter-clockwise from u; the footprint in those coordinates is the outline.
+Face roof_face(const scene::Building& building) {
+  const double angle_rad = building.roof_u_axis_deg * std::numbers::pi / 180.0;
+  const Vec3 u_axis{std::cos(angle_rad), std::sin(angle_rad), 0.0};
+  const Vec3 v_axis{-u_axis.y, u_axis.x, 0.0};
+  std::vector<Vec2> ring;
+  ring.reserve(building.footprint_m.size());
+  for (const Vec2& p : building.footprint_m) {
+    ring.push_back({p.x * u_axis.x + p.y * u_axis.y, p.x * v_axis.x + p.y * v_axis.y});
+  }
+  RingInFrame shifted = shift_to_bounding_box(std::move(ring));
+
+  Face face;
+  face.kind = SurfaceKind::roof;
+  face.building_id = building.id;
+  face.material = building.roof_material;
+  face.frame.u_axis = u_axis;
+  face.frame.v_axis = v_axis;
+  face.frame.normal = kUp;
+  face.frame.origin =
+      u_axis * shifted.min.x + v_axis * shifted.min.y + Vec3{0.0, 0.0, building.top_m()};
+  face.extent_m = shifted.extent;
+  face.area_m2 = std::abs(signed_area(shifted.ring));
+  face.outline.included.push_back(std::move(shifted.ring));
+  return face;
+}
+
+// A free surface: normal by Newell's method (counter-clockwise is the front), u =
+// normalize(cross(z, n)) or east when the surface is horizontal, v = cross(n, u). The
+// polygon is projected onto the plane through its mean point.
+Face free_face(const scene::Surface& surface, std::uint32_t surface_index) {
+  const Vec3 newell = newell_normal(surface.polygon_m);
+  const double twice_area = length(newell);
+  if (!(twice_area > 0.0) || !std::isfinite(twice_area)) {
+    throw InputError(surface.where, "<surface name=\"" + surface.name +
+                                        "\">: the polygon has no area (its vertices are "
+                                        "collinear), so it has no front side");
+  }
+  const Vec3 normal = newell / twice_area;
+  const Vec3 horizontal = cross(kUp, normal);
+  // |n_z| ~ 1: cross(z, n) vanishes and the surface counts as horizontal.
+  const Vec3 u_axis = length(horizontal) < 1e-9 ? kEast : normalize(horizontal);
+  const Vec3 v_axis = cross(normal, u_axis);
+
+  const Vec3 anchor = surface.polygon_m.front();
+  double offset_m = 0.0;
+  std::vector<Vec2> ring;
+  ring.reserve(surface.polygon_m.size());
+  for (const Vec3& p : surface.polygon_m) {
+    const Vec3 d = p - anchor;
+    ring.push_back({dot(d, u_axis), dot(d, v_axis)});
+    offset_m += dot(d, normal);
+  }
+  offset_m /= static_cast<double>(surface.polygon_m.size());
+  RingInFrame shifted = shift_to_bounding_box(std::move(ring));
+
+  Face face;
+  face.kind = SurfaceKind::free;
+  face.surface_index = surface_index;
+  face.material = surface.material;
+  face.frame.u_axis = u_axis;
+  face.frame.v_axis = v_axis;
+  face.frame.normal = normal;
+  face.frame.origin = anchor + u_axis * shifted.min.x + v_axis * shifted.min.y + normal * offset_m;
+  face.extent_m = shifted.extent;
+  face.area_m2 = std::abs(signed_area(shifted.ring));
+  face.outline.included.push_back(std::move(shifted.ring));
+  return face;
+}
+
+// The ground: u east, v north, origin at (x0, y0, 0); its rectangle minus the footprints of
+// the buildings standing on it (base_height_m == 0).
+Face ground_face(const scene::Scene& scene) {
+  const scene::Ground& ground = *scene.ground;
+  Face face;
+  face.kind = SurfaceKind::ground;
+  face.material = ground.material;
+  face.frame.u_axis = kEast;
+  face.frame.v_axis = {0.0, 1.0, 0.0};
+  face.frame.normal = kUp;
+  face.frame.origin = {ground.x0_m, ground.y0_m, 0.0};
+  face.extent_m = {ground.x1_m - ground.x0_m, ground.y1_m - ground.y0_m};
+  face.outline.included.push_back(rectangle(face.extent_m));
+  for (const scene::Building& building : scene.buildings) {
+    if (building.base_height_m != 0.0) continue;
+    std::vector<Vec2> ring;
+    ring.reserve(building.footprint_m.size());
+    for (const Vec2& p : building.footprint_m) {
+      ring.push_back({p.x - ground.x0_m, p.y - ground.y0_m});
+    }
+    face.outline.excluded.push_back(std::move(ring));
+  }
+  face.area_m2 = region_area(
+      face.outline, make_patch_grid(face.extent_m, scene.settings.patch_size_m).u_bounds_m);
+  return face;
+}
+
+}  // namespace
+
+std::vector<Face> build_faces(const scene::Scene& scene) {
+  std::vector<Face> faces;
+  for (const scene::Building& building : scene.buildings) {
+    const auto& footprint = building.footprint_m;
+    UR_CHECK(footprint.size() >= 3, "a footprint has at least 3 points");
+    UR_CHECK(signed_area(footprint) > 0.0, "footprints are counter-clockwise seen from above");
+    for (std::size_t i = 0; i < footprint.size(); ++i) {
+      const Vec2 a = footprint[i];
+      const Vec2 b = footprint[(i + 1) % footprint.size()];
+      if (a == b) continue;  // a repeated point makes no wall
+      faces.push_back(wall_face(building, a, b));
+    }
+    faces.push_back(roof_face(building));
+  }
+  for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
+    faces.push_back(free_face(scene.surfaces[s], static_cast<std::uint32_t>(s)));
+  }
+  if (scene.ground) faces.push_back(ground_face(scene));
+  for (std::size_t i = 0; i < faces.size(); ++i) faces[i].id = static_cast<std::uint32_t>(i);
+  return faces;
+}
+
+}  // namespace urbanray::mesh
