@@ -136,7 +136,7 @@ TEST_F(Cli, BadSceneExitsWithTwoNamesTheLocationAndWritesNothing) {
   const auto csv_path = dir_ / "out.csv";
   const auto result = run_urbanray("patches " + bad.string() + " -o " + csv_path.string());
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_NE(result.output.find(bad.string() + ":2:3"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find(bad.string() + ":2:13"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("patch_sise_m"), std::string::npos) << result.output;
   EXPECT_FALSE(fs::exists(csv_path));
 
