@@ -1,10 +1,20 @@
 # Google Benchmark programs (speed goals are checked here, never by timed tests).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rt_bench.cpp)
-  add_executable(urbanray_bench_rt rt_bench.cpp raw_embree_bench.cpp)
-  target_link_libraries(urbanray_bench_rt PRIVATE urbanray::rt urbanray_test_support
-                        benchmark::benchmark benchmark::benchmark_main)
-  if(URBANRAY_WITH_EMBREE)
-    target_link_libraries(urbanray_bench_rt PRIVATE embree)
-  endif()
-  urbanray_target_settings(urbanray_bench_rt)
+# urbanray_bench_rt: rays per second through the RayTracer interface (rt_bench.cpp) and
+# through raw Embree on the same mesh and rays (raw_embree_bench.cpp), side by side.
+if(NOT TARGET urbanray_test_support)
+  # Benchmarks built without the test suite still need the city and ray generators.
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_BINARY_DIR}/support)
 endif()
+
+set(urbanray_bench_rt_sources bench_main.cpp rt_bench.cpp bench_cities.cpp)
+if(URBANRAY_WITH_EMBREE)
+  list(APPEND urbanray_bench_rt_sources raw_embree_bench.cpp)
+endif()
+add_executable(urbanray_bench_rt ${urbanray_bench_rt_sources})
+target_link_libraries(urbanray_bench_rt PRIVATE urbanray::rt urbanray::mesh urbanray_test_support
+                      TBB::tbb benchmark::benchmark)
+if(URBANRAY_WITH_EMBREE)
+  target_link_libraries(urbanray_bench_rt PRIVATE embree)
+  target_compile_definitions(urbanray_bench_rt PRIVATE URBANRAY_BENCH_RAW_EMBREE)
+endif()
+urbanray_target_settings(urbanray_bench_rt)

@@ -1,4 +1,22 @@
-# Placeholder until the module's sources land: header-only.
-add_library(urbanray_rt INTERFACE)
-add_library(urbanray::rt ALIAS urbanray_rt)
-target_include_directories(urbanray_rt INTERFACE ${PROJECT_SOURCE_DIR}/src)
+# The ray-tracing module: the RayTracer interface, its backends and the factory that picks one.
+# Embree's API is confined to embree_*.cpp; the factory is the only file that knows which
+# backends were built (URBANRAY_WITH_EMBREE).
+set(urbanray_rt_sources
+  hit_mapping.cpp
+  brute_force_ray_tracer.cpp
+  ray_tracer_factory.cpp
+)
+if(URBANRAY_WITH_EMBREE)
+  list(APPEND urbanray_rt_sources embree_device.cpp embree_ray_tracer.cpp)
+endif()
+
+urbanray_module(rt
+  SOURCES ${urbanray_rt_sources}
+  PUBLIC_DEPS urbanray::core urbanray::mesh
+  PRIVATE_DEPS TBB::tbb
+)
+if(URBANRAY_WITH_EMBREE)
+  target_link_libraries(urbanray_rt PRIVATE embree)
+  # Private: only the factory (and the Embree files) read it.
+  target_compile_definitions(urbanray_rt PRIVATE URBANRAY_WITH_EMBREE)
+endif()

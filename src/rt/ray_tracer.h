@@ -1,6 +1,8 @@
 // The one interface over every ray-tracing backend (Embree on the CPU, brute force for tests,
 // OptiX later). Batches in, results out: implementations are thread-safe for concurrent
-// const calls, parallel inside a call, and deterministic (the same rays give the same hits).
+// const calls, parallel inside a call, and deterministic (the same rays give the same hits;
+// a backend may trace coherent and incoherent batches with different kernels, whose
+// distances can differ in the last float bits, so "the same" includes the same Coherence).
 #pragma once
 
 #include <cstdint>
