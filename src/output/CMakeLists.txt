@@ -1,5 +1,5 @@
 urbanray_module(output
-  SOURCES number_format.cpp patch_table.cpp scene_summary.cpp
+  SOURCES patch_table.cpp scene_summary.cpp
   PUBLIC_DEPS urbanray::core urbanray::materials urbanray::mesh
   PRIVATE_DEPS nlohmann_json::nlohmann_json
 )

@@ -1,7 +1,7 @@
 #include "output/patch_table.h"
 
 #include "materials/material_catalog.h"
-#include "output/number_format.h"
+#include "core/number_format.h"
 
 namespace urbanray::output {
 

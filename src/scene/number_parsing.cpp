@@ -58,13 +58,6 @@ std::optional<std::uint64_t> parse_uint64(std::string_view text) {
   return parse_whole<std::uint64_t>(text);
 }
 
-std::string format_number(double value) {
-  char buffer[64];
-  const auto [ptr, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  if (error != std::errc()) return "?";
-  return std::string(buffer, ptr);
-}
-
 std::string number_error(std::string_view text) {
   const std::string quoted = "'" + std::string(text) + "'";
   if (parses_as_double(text)) return "expected a finite number, got " + quoted;

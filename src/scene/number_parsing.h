@@ -2,6 +2,10 @@
 // locale, no partial matches: "12m" is an error, not 12), surrounding blanks ignored.
 #pragma once
 
+// format_number (core/number_format.h) writes numbers back: scene files written from it
+// round-trip bit for bit.
+#include "core/number_format.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -29,10 +33,6 @@ std::optional<double> parse_finite_double(std::string_view text);
 bool parses_as_double(std::string_view text);
 std::optional<std::int64_t> parse_int64(std::string_view text);
 std::optional<std::uint64_t> parse_uint64(std::string_view text);
-
-// The shortest text that reads back as exactly `value` (std::to_chars): used when writing
-// scene files, so that they round-trip bit for bit, and in error messages.
-std::string format_number(double value);
 
 // "expected a number, got 'abc'" or "expected a finite number, got 'inf'", for a text that
 // parse_finite_double rejected.

@@ -29,6 +29,17 @@ void require_name(const Located<std::string>& name) {
   if (name.value.empty()) throw InputError(name.where, name.label + ": name must not be empty");
 }
 
+// A non-empty name, not used before by another element of the same kind ("surface",
+// "sensor"); `seen` maps the names so far to where they were defined.
+void require_unique_name(const Located<std::string>& name, const FileLocation& element,
+                         const char* kind, std::map<std::string, FileLocation>& seen) {
+  require_name(name);
+  if (const auto [it, inserted] = seen.emplace(name.value, element); !inserted) {
+    throw InputError(element, name.label + ": duplicate " + kind + " name '" + name.value +
+                                  "' (first defined at " + it->second.to_string() + ")");
+  }
+}
+
 Location build_location(const std::optional<LocationDescription>& description) {
   Location location;
   if (!description) return location;
@@ -125,13 +136,7 @@ std::vector<Surface> build_surfaces(const std::vector<SurfaceDescription>& descr
   std::vector<Surface> surfaces;
   std::map<std::string, FileLocation> by_name;
   for (const SurfaceDescription& description : descriptions) {
-    require_name(description.name);
-    if (const auto [it, inserted] = by_name.emplace(description.name.value, description.where);
-        !inserted) {
-      throw InputError(description.where, description.name.label + ": duplicate surface name '" +
-                                              description.name.value + "' (first defined at " +
-                                              it->second.to_string() + ")");
-    }
+    require_unique_name(description.name, description.where, "surface", by_name);
     Surface surface;
     surface.name = description.name.value;
     surface.where = description.where;
@@ -154,13 +159,7 @@ std::vector<Sensor> build_sensors(const std::vector<SensorDescription>& descript
   std::vector<Sensor> sensors;
   std::map<std::string, FileLocation> by_name;
   for (const SensorDescription& description : descriptions) {
-    require_name(description.name);
-    if (const auto [it, inserted] = by_name.emplace(description.name.value, description.where);
-        !inserted) {
-      throw InputError(description.where, description.name.label + ": duplicate sensor name '" +
-                                              description.name.value + "' (first defined at " +
-                                              it->second.to_string() + ")");
-    }
+    require_unique_name(description.name, description.where, "sensor", by_name);
     Sensor sensor;
     sensor.name = description.name.value;
     sensor.where = description.where;

@@ -1,11 +1,11 @@
-#include "output/number_format.h"
+#include "core/number_format.h"
 
 #include <array>
 #include <charconv>
 
 #include "core/check.h"
 
-namespace urbanray::output {
+namespace urbanray {
 
 std::string format_number(double value) {
   if (value == 0.0) return "0";  // also turns -0 into 0
@@ -15,4 +15,4 @@ std::string format_number(double value) {
   return std::string(buffer.data(), result.ptr);
 }
 
-}  // namespace urbanray::output
+}  // namespace urbanray

@@ -1,10 +1,10 @@
-#include "output/number_format.h"
+#include "core/number_format.h"
 
 #include <cstdlib>
 
 #include <gtest/gtest.h>
 
-namespace urbanray::output {
+namespace urbanray {
 namespace {
 
 TEST(NumberFormat, ShortestTextThatReadsBack) {
@@ -19,4 +19,4 @@ TEST(NumberFormat, ShortestTextThatReadsBack) {
 }
 
 }  // namespace
-}  // namespace urbanray::output
+}  // namespace urbanray
