@@ -25,6 +25,7 @@ endif()
 # Modules, in pipeline order (DESIGN.md): each is one library target.
 add_subdirectory(src/core)
 add_subdirectory(src/materials)
+add_subdirectory(src/sky)
 add_subdirectory(src/scene)
 add_subdirectory(src/mesh)
 add_subdirectory(src/rt)

@@ -18,3 +18,8 @@ if(URBANRAY_WITH_EMBREE)
   target_compile_definitions(urbanray_bench_rt PRIVATE URBANRAY_BENCH_RAW_EMBREE)
 endif()
 urbanray_target_settings(urbanray_bench_rt)
+
+# urbanray_bench_sky: sun positions (and sunrise/transit/sunset sets) per second.
+add_executable(urbanray_bench_sky sky_bench.cpp)
+target_link_libraries(urbanray_bench_sky PRIVATE urbanray::sky benchmark::benchmark)
+urbanray_target_settings(urbanray_bench_sky)

@@ -1,7 +1,8 @@
 add_executable(urbanray
   main.cpp output_path.cpp command_info.cpp command_patches.cpp command_import.cpp
-  command_run.cpp)
+  command_run.cpp command_sun.cpp)
 target_include_directories(urbanray PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(urbanray PRIVATE urbanray::output urbanray::scene urbanray::mesh
-                      urbanray::rt urbanray::materials urbanray::core CLI11::CLI11)
+                      urbanray::rt urbanray::sky urbanray::materials urbanray::core CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
 urbanray_target_settings(urbanray)

@@ -15,5 +15,6 @@ void add_info_command(CLI::App& app, CommandAction& action);
 void add_patches_command(CLI::App& app, CommandAction& action);
 void add_import_command(CLI::App& app, CommandAction& action);
 void add_run_command(CLI::App& app, CommandAction& action);
+void add_sun_command(CLI::App& app, CommandAction& action);
 
 }  // namespace urbanray::cli
