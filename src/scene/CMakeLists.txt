@@ -12,7 +12,8 @@ urbanray_module(scene
     scene_builder.cpp
     scene_description_reader.cpp
     scene_loader.cpp
+    weather_builder.cpp
     xml_source.cpp
-  PUBLIC_DEPS urbanray::core urbanray::materials
+  PUBLIC_DEPS urbanray::core urbanray::materials urbanray::sky
   PRIVATE_DEPS pugixml::pugixml
 )

@@ -13,6 +13,8 @@
 #include "core/file_location.h"
 #include "core/vec.h"
 #include "materials/material_catalog.h"
+#include "sky/simulation_period.h"
+#include "sky/weather_source.h"
 
 namespace urbanray::scene {
 
@@ -75,6 +77,8 @@ struct Scene {
   std::filesystem::path source_path;  // the scene file, for resolving relative paths
   Location location;
   Settings settings;
+  std::optional<sky::SimulationPeriod> period;  // <time>
+  std::optional<sky::WeatherSource> weather;    // <weather>
   std::optional<Ground> ground;
   std::vector<Building> buildings;
   std::vector<Surface> surfaces;

@@ -10,6 +10,7 @@
 #include "scene/number_parsing.h"
 #include "scene/planar_polygon.h"
 #include "scene/quic_buildings_file.h"
+#include "scene/weather_builder.h"
 
 namespace urbanray::scene {
 namespace {
@@ -211,6 +212,10 @@ Scene build_scene(const SceneDescription& description, std::vector<std::string>*
   scene.source_path = description.path;
   scene.location = build_location(description.location);
   scene.settings = build_settings(description.settings);
+  if (description.time) scene.period = build_period(*description.time, scene.location);
+  if (description.weather) {
+    scene.weather = build_weather(*description.weather, description.path);
+  }
   if (description.ground) scene.ground = build_ground(*description.ground);
   scene.buildings = build_buildings(description, warnings);
   scene.surfaces = build_surfaces(description.surfaces);

@@ -84,6 +84,21 @@ struct SensorDescription {
   std::optional<Located<Vec3>> normal;
 };
 
+// <time start="2003-07-30T00:00" end="2003-08-01T23:00" step_min="60"/>: local standard time.
+struct TimeDescription {
+  FileLocation where;
+  Located<std::string> start, end;
+  std::optional<Located<double>> step_min;
+};
+
+// <weather epw="..."/>, <weather umep="..."/> or <weather clear_sky="true" .../>.
+struct WeatherDescription {
+  FileLocation where;
+  std::optional<Located<std::string>> epw, umep, clear_sky;
+  std::optional<Located<double>> linke_turbidity, air_temperature_min_C, air_temperature_max_C,
+      hour_of_min, hour_of_max, relative_humidity_percent, wind_speed_m_s;
+};
+
 struct SceneDescription {
   std::string path;  // the scene file as the user named it
   FileLocation where;
@@ -91,6 +106,8 @@ struct SceneDescription {
   Located<std::string> name;
   std::optional<LocationDescription> location;
   std::optional<SettingsDescription> settings;
+  std::optional<TimeDescription> time;
+  std::optional<WeatherDescription> weather;
   std::optional<GroundDescription> ground;
   std::optional<BuildingsDescription> buildings;
   std::vector<SurfaceDescription> surfaces;

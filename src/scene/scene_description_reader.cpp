@@ -92,6 +92,36 @@ SettingsDescription read_settings(const XmlSource& source, pugi::xml_node node) 
   return settings;
 }
 
+TimeDescription read_time(const XmlSource& source, pugi::xml_node node) {
+  ElementReader reader(source, node);
+  TimeDescription time;
+  time.where = reader.location();
+  time.start = reader.required_attribute<std::string>("start");
+  time.end = reader.required_attribute<std::string>("end");
+  time.step_min = reader.optional_attribute<double>("step_min");
+  reader.finish();
+  return time;
+}
+
+WeatherDescription read_weather(const XmlSource& source, pugi::xml_node node) {
+  ElementReader reader(source, node);
+  WeatherDescription weather;
+  weather.where = reader.location();
+  weather.epw = reader.optional_attribute<std::string>("epw");
+  weather.umep = reader.optional_attribute<std::string>("umep");
+  weather.clear_sky = reader.optional_attribute<std::string>("clear_sky");
+  weather.linke_turbidity = reader.optional_attribute<double>("linke_turbidity");
+  weather.air_temperature_min_C = reader.optional_attribute<double>("air_temperature_min_C");
+  weather.air_temperature_max_C = reader.optional_attribute<double>("air_temperature_max_C");
+  weather.hour_of_min = reader.optional_attribute<double>("hour_of_min");
+  weather.hour_of_max = reader.optional_attribute<double>("hour_of_max");
+  weather.relative_humidity_percent =
+      reader.optional_attribute<double>("relative_humidity_percent");
+  weather.wind_speed_m_s = reader.optional_attribute<double>("wind_speed_m_s");
+  reader.finish();
+  return weather;
+}
+
 GroundDescription read_ground(const XmlSource& source, pugi::xml_node node) {
   ElementReader reader(source, node);
   GroundDescription ground;
@@ -217,6 +247,8 @@ SceneDescription read_scene_description(const XmlSource& source) {
   scene.name = reader.required_attribute<std::string>("name");
   const auto location = reader.optional_child("location");
   const auto settings = reader.optional_child("settings");
+  const auto time = reader.optional_child("time");
+  const auto weather = reader.optional_child("weather");
   const auto ground = reader.optional_child("ground");
   const auto buildings = reader.optional_child("buildings");
   const auto surfaces = reader.optional_child("surfaces");
@@ -226,6 +258,8 @@ SceneDescription read_scene_description(const XmlSource& source) {
   // Step 3: the children, in the order of the format.
   if (location) scene.location = read_location(source, *location);
   if (settings) scene.settings = read_settings(source, *settings);
+  if (time) scene.time = read_time(source, *time);
+  if (weather) scene.weather = read_weather(source, *weather);
   if (ground) scene.ground = read_ground(source, *ground);
   if (buildings) scene.buildings = read_buildings(source, *buildings);
   if (surfaces) scene.surfaces = read_list(source, *surfaces, "surface", &read_surface);

@@ -7,4 +7,5 @@ urbanray_test(urbanray_scene_tests
     scene_geometry_errors_test.cpp
     scene_loader_test.cpp
     scene_test_support.cpp
+    scene_weather_test.cpp
   DEPS urbanray::scene)
