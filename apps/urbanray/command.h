@@ -16,5 +16,6 @@ void add_patches_command(CLI::App& app, CommandAction& action);
 void add_import_command(CLI::App& app, CommandAction& action);
 void add_run_command(CLI::App& app, CommandAction& action);
 void add_sun_command(CLI::App& app, CommandAction& action);
+void add_weather_command(CLI::App& app, CommandAction& action);
 
 }  // namespace urbanray::cli

@@ -1,5 +1,5 @@
 urbanray_module(output
-  SOURCES patch_table.cpp scene_summary.cpp
-  PUBLIC_DEPS urbanray::core urbanray::materials urbanray::mesh
+  SOURCES patch_table.cpp scene_summary.cpp forcing_table.cpp
+  PUBLIC_DEPS urbanray::core urbanray::materials urbanray::mesh urbanray::sky
   PRIVATE_DEPS nlohmann_json::nlohmann_json
 )

@@ -9,6 +9,6 @@ urbanray_module(sky
     # Sky models.
     clear_sky.cpp diffuse_split.cpp sky_longwave.cpp perez_sky.cpp air_temperature_cycle.cpp
     # The period and the weather source of a simulation.
-    simulation_period.cpp
+    simulation_period.cpp forcing.cpp
   PUBLIC_DEPS urbanray::core
 )

@@ -2,6 +2,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -179,6 +180,66 @@ TEST_F(Cli, BundledExampleRuns) {
       run_urbanray("info --json " URBANRAY_EXAMPLES_DIR "/two-buildings/scene.xml");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_EQ(nlohmann::json::parse(result.output).at("buildings").get<int>(), 2);
+}
+
+TEST_F(Cli, SunReproducesTheSpaPaperExample) {
+  const auto result = run_urbanray(
+      "sun --lat 39.742476 --lon -105.1786 --time 2003-10-17T12:30:30-07:00 --elevation 1830.14 "
+      "--pressure 820 --temperature 11 --delta-t 67 --slope 30 --azimuth-rotation -10 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto json = nlohmann::json::parse(result.output);
+  // Reda & Andreas (2004), Table A5.1, to the digits published.
+  EXPECT_NEAR(json.at("zenith_deg").get<double>(), 50.127954, 5e-7);
+  EXPECT_NEAR(json.at("apparent_zenith_deg").get<double>(), 50.11162, 5e-6);
+  EXPECT_NEAR(json.at("elevation_deg").get<double>(), 39.888378, 5e-7);
+  EXPECT_NEAR(json.at("azimuth_deg").get<double>(), 194.34024, 5e-6);
+  EXPECT_NEAR(json.at("incidence_deg").get<double>(), 25.18700, 5e-6);
+  EXPECT_NEAR(json.at("equation_of_time_min").get<double>(), 14.641503, 1e-5);
+  EXPECT_EQ(json.at("sunrise").get<std::string>(), "2003-10-17T06:12:43-07:00");
+  const auto direction = json.at("sun_direction");
+  ASSERT_EQ(direction.size(), 3u);
+  const double norm = std::hypot(direction[0].get<double>(), direction[1].get<double>(),
+                                 direction[2].get<double>());
+  EXPECT_NEAR(norm, 1.0, 1e-12);
+  EXPECT_LT(direction[1].get<double>(), 0.0);  // azimuth 194: the sun is to the south
+}
+
+TEST_F(Cli, SunInPolarNightHasNoSunrise) {
+  const auto result = run_urbanray("sun --lat 69.65 --lon 18.96 --time 2021-12-21T12:00+01:00 --json");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto json = nlohmann::json::parse(result.output);
+  EXPECT_TRUE(json.at("sunrise").is_null());
+  EXPECT_TRUE(json.at("sunset").is_null());
+  EXPECT_GT(json.at("zenith_deg").get<double>(), 90.0);
+  EXPECT_EQ(run_urbanray("sun --lat 95 --lon 0 --time 2021-12-21T12:00Z").exit_code, 2);
+}
+
+TEST_F(Cli, WeatherWritesOneRowPerStep) {
+  const auto scene = dir_ / "weather.xml";
+  std::ofstream(scene) << "<scene version=\"1\" name=\"w\">\n"
+                          "  <location latitude_deg=\"57.7\" longitude_deg=\"11.97\" utc_offset_h=\"1\"/>\n"
+                          "  <time start=\"2021-06-21T00:00\" end=\"2021-06-21T23:00\" step_min=\"60\"/>\n"
+                          "  <weather clear_sky=\"true\"/>\n"
+                          "</scene>\n";
+  const auto csv_path = dir_ / "forcing.csv";
+  const auto result = run_urbanray("weather " + scene.string() + " --csv " + csv_path.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::istringstream csv(read_file(csv_path));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line,
+            "time,sun_zenith_deg,sun_azimuth_deg,dni_W_m2,dhi_W_m2,ghi_W_m2,air_temperature_C,"
+            "relative_humidity_percent,wind_speed_m_s,sky_longwave_W_m2");
+  int rows = 0;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 24);
+
+  // Without <time> there is nothing to tabulate: an input error, and no file.
+  const auto csv2 = dir_ / "none.csv";
+  const auto missing = run_urbanray("weather " + scene_.string() + " --csv " + csv2.string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("<time"), std::string::npos) << missing.output;
+  EXPECT_FALSE(fs::exists(csv2));
 }
 
 }  // namespace

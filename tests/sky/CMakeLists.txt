@@ -8,3 +8,6 @@ urbanray_test(urbanray_sky_model_tests
   SOURCES clear_sky_test.cpp diffuse_split_test.cpp sky_longwave_test.cpp perez_sky_test.cpp
           air_temperature_cycle_test.cpp
   DEPS urbanray::sky)
+urbanray_test(urbanray_sky_forcing_tests
+  SOURCES forcing_test.cpp
+  DEPS urbanray::sky)

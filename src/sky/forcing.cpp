@@ -1,0 +1,206 @@
+#include "sky/forcing.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/input_error.h"
+#include "core/number_format.h"
+#include "sky/air_temperature_cycle.h"
+#include "sky/clear_sky.h"
+#include "sky/diffuse_split.h"
+#include "sky/epw_reader.h"
+#include "sky/sky_longwave.h"
+#include "sky/solar_position.h"
+#include "sky/umep_met_reader.h"
+#include "sky/weather_series.h"
+
+namespace urbanray::sky {
+namespace {
+
+constexpr double kKelvin = 273.15;
+constexpr double kPi = 3.14159265358979323846;
+
+// Standard-atmosphere pressure at an elevation, for the refraction correction when the file
+// gives none: the barometric formula with an 8.4 km scale height (isothermal approximation).
+double standard_pressure_mbar(double elevation_m) { return 1013.25 * std::exp(-elevation_m / 8434.5); }
+
+SolarPosition sun_at(const Site& site, const LocalDateTime& time, double temperature_C,
+                     double pressure_mbar) {
+  SolarInput input;
+  input.time = time;
+  input.latitude_deg = site.latitude_deg;
+  input.longitude_deg = site.longitude_deg;
+  input.elevation_m = site.elevation_m;
+  input.pressure_mbar = pressure_mbar;
+  input.temperature_C = temperature_C;
+  return solar_position(input);
+}
+
+double hours_after_midnight(const LocalDateTime& time) {
+  return time.hour + time.minute / 60.0 + time.second / 3600.0;
+}
+
+[[noreturn]] void missing(const WeatherRecord& record, const std::string& what) {
+  throw InputError(record.where, "the weather file gives no " + what + " for " +
+                                     std::to_string(record.month) + "/" + std::to_string(record.day) +
+                                     " hour " + std::to_string(record.hour) +
+                                     "; expected a value (it is missing in this row)");
+}
+
+ForcingStep from_record(const Site& site, const LocalDateTime& time, double step_min,
+                        const WeatherRecord& record) {
+  ForcingStep step;
+  step.time = time;
+  if (!record.air_temperature_C) missing(record, "air temperature");
+  if (!record.relative_humidity_percent) missing(record, "relative humidity");
+  step.air_temperature_C = *record.air_temperature_C;
+  step.relative_humidity_percent = *record.relative_humidity_percent;
+  step.wind_speed_m_s = record.wind_speed_m_s.value_or(0.0);
+
+  // Hourly radiation totals are centred on the middle of their hour (h - 0.5).
+  if (step_min >= 60.0) {
+    LocalDateTime midnight = time;
+    midnight.hour = 0;
+    midnight.minute = 0;
+    midnight.second = 0.0;
+    // The covering hour of an instant at exactly h:00 is hour h itself, (h-1, h]; for 00:00
+    // that is hour 24 of the day before, centred on its 23:30.
+    const double hour_end = std::ceil(hours_after_midnight(time) - 1e-9);
+    step.sun_time = local_midnight_plus(midnight, (hour_end - 0.5) * 3600.0);
+  } else {
+    step.sun_time = time;
+  }
+  const double pressure_mbar = record.pressure_Pa ? *record.pressure_Pa / 100.0
+                                                  : standard_pressure_mbar(site.elevation_m);
+  const SolarPosition sun = sun_at(site, step.sun_time, step.air_temperature_C, pressure_mbar);
+  step.sun_zenith_deg = sun.apparent_zenith_deg;
+  step.sun_azimuth_deg = sun.azimuth_deg;
+  const double cos_zenith = std::max(0.0, std::cos(step.sun_zenith_deg * kPi / 180.0));
+
+  const auto& ghi = record.global_horizontal_W_m2;
+  const auto& dni = record.direct_normal_W_m2;
+  const auto& dhi = record.diffuse_horizontal_W_m2;
+  if (dni && dhi) {
+    step.dni_W_m2 = *dni;
+    step.dhi_W_m2 = *dhi;
+    step.ghi_W_m2 = ghi ? *ghi : *dni * cos_zenith + *dhi;
+  } else if (ghi) {
+    const IrradianceSplit split = split_global_erbs(
+        *ghi, step.sun_zenith_deg, day_of_year(step.sun_time.year, step.sun_time.month,
+                                               step.sun_time.day));
+    step.ghi_W_m2 = *ghi;
+    step.dni_W_m2 = split.dni_W_m2;
+    step.dhi_W_m2 = split.dhi_W_m2;
+  } else {
+    missing(record, "global, or direct normal and diffuse, irradiance");
+  }
+
+  if (record.sky_longwave_W_m2) {
+    step.sky_longwave_W_m2 = *record.sky_longwave_W_m2;
+  } else {
+    const double dew_point =
+        record.dew_point_C ? *record.dew_point_C
+                           : dew_point_C(step.air_temperature_C, step.relative_humidity_percent);
+    step.sky_longwave_W_m2 = energyplus_sky_longwave_W_m2(
+        step.air_temperature_C + kKelvin, dew_point + kKelvin,
+        record.opaque_sky_cover_tenths.value_or(0.0));
+  }
+  return step;
+}
+
+ForcingStep clear_sky_step(const Site& site, const LocalDateTime& time,
+                           const SyntheticWeather& weather) {
+  ForcingStep step;
+  step.time = time;
+  step.sun_time = time;
+  step.air_temperature_C = air_temperature_C(weather.air_temperature, hours_after_midnight(time));
+  step.relative_humidity_percent = weather.relative_humidity_percent;
+  step.wind_speed_m_s = weather.wind_speed_m_s;
+  const SolarPosition sun =
+      sun_at(site, time, step.air_temperature_C, standard_pressure_mbar(site.elevation_m));
+  step.sun_zenith_deg = sun.apparent_zenith_deg;
+  step.sun_azimuth_deg = sun.azimuth_deg;
+  ClearSkyParameters parameters;
+  parameters.elevation_m = site.elevation_m;
+  parameters.linke_turbidity = weather.linke_turbidity;
+  const ClearSkyIrradiance irradiance = ineichen_perez_clear_sky(
+      step.sun_zenith_deg, day_of_year(time.year, time.month, time.day), parameters);
+  step.dni_W_m2 = irradiance.dni_W_m2;
+  step.dhi_W_m2 = irradiance.dhi_W_m2;
+  step.ghi_W_m2 = irradiance.ghi_W_m2;
+  step.sky_longwave_W_m2 = energyplus_sky_longwave_W_m2(
+      step.air_temperature_C + kKelvin,
+      dew_point_C(step.air_temperature_C, step.relative_humidity_percent) + kKelvin, 0.0);
+  return step;
+}
+
+void warn_if_far(const Site& site, const WeatherSeries& series, std::vector<std::string>* warnings) {
+  if (warnings == nullptr || !series.site.latitude_deg || !series.site.longitude_deg) return;
+  const double dlat = std::abs(*series.site.latitude_deg - site.latitude_deg);
+  double dlon = std::abs(*series.site.longitude_deg - site.longitude_deg);
+  dlon = std::min(dlon, 360.0 - dlon);
+  if (dlat > 1.0 || dlon > 1.0) {
+    warnings->push_back(series.source + ": the weather was recorded at " +
+                        format_number(*series.site.latitude_deg) + " N, " +
+                        format_number(*series.site.longitude_deg) +
+                        " E, more than 1 degree from the scene's location (" +
+                        format_number(site.latitude_deg) + " N, " +
+                        format_number(site.longitude_deg) + " E)");
+  }
+}
+
+}  // namespace
+
+int day_of_year(int year, int month, int day) {
+  int days = day;
+  for (int m = 1; m < month; ++m) days += days_in_month(year, m);
+  return days;
+}
+
+std::vector<ForcingStep> compute_forcing(const Site& site, const SimulationPeriod& period,
+                                         const WeatherSource& source,
+                                         std::vector<std::string>* warnings) {
+  std::vector<ForcingStep> steps;
+  const std::size_t count = period.step_count();
+  steps.reserve(count);
+  if (source.kind == WeatherSourceKind::clear_sky) {
+    for (std::size_t i = 0; i < count; ++i) {
+      steps.push_back(clear_sky_step(site, period.step_time(i), source.synthetic));
+    }
+    return steps;
+  }
+
+  const WeatherSeries series = source.kind == WeatherSourceKind::epw
+                                   ? read_epw(source.file)
+                                   : read_umep_met(source.file, site.utc_offset_h);
+  warn_if_far(site, series, warnings);
+  if (series.site.utc_offset_h && *series.site.utc_offset_h != site.utc_offset_h) {
+    throw InputError(FileLocation{series.source, 1, 0},
+                     "the weather file's time zone (UTC" + format_number(*series.site.utc_offset_h) +
+                         " h) differs from the scene's utc_offset_h (" +
+                         format_number(site.utc_offset_h) + " h); expected the same local standard time");
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    const LocalDateTime time = period.step_time(i);
+    const double hours = hours_after_midnight(time);
+    // 00:00 is 24:00 of the previous day: the record of hour 24 covers it.
+    LocalDateTime day = time;
+    double time_of_day_h = hours;
+    if (hours == 0.0) {
+      day = local_midnight_plus(time, -1.0);
+      time_of_day_h = 24.0;
+    }
+    const std::optional<WeatherRecord> record =
+        weather_at(series, day.month, day.day, time_of_day_h);
+    if (!record) {
+      throw InputError(source.where, "<weather>: " + series.source + " does not cover " +
+                                         format_iso(time) +
+                                         " (a step of <time>); expected a file with every hour "
+                                         "of the period");
+    }
+    steps.push_back(from_record(site, time, period.step_min, *record));
+  }
+  return steps;
+}
+
+}  // namespace urbanray::sky

@@ -1,0 +1,57 @@
+// The forcing a simulation uses at each of its steps: the sun's position and the weather
+// (irradiance, air temperature, humidity, wind, sky longwave), from an EPW or UMEP file or
+// from the synthetic clear sky. `urbanray weather` prints it; the physics models read it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sky/local_time.h"
+#include "sky/simulation_period.h"
+#include "sky/weather_source.h"
+
+namespace urbanray::sky {
+
+struct Site {
+  double latitude_deg = 0.0;
+  double longitude_deg = 0.0;
+  double utc_offset_h = 0.0;
+  double elevation_m = 0.0;
+};
+
+struct ForcingStep {
+  LocalDateTime time;           // the step, local standard time
+  LocalDateTime sun_time;       // when the sun was taken (see compute_forcing)
+  double sun_zenith_deg = 0.0;  // topocentric, with refraction (the SPA paper's zenith angle)
+  double sun_azimuth_deg = 0.0;  // clockwise from north
+  double dni_W_m2 = 0.0;         // direct normal
+  double dhi_W_m2 = 0.0;         // diffuse horizontal
+  double ghi_W_m2 = 0.0;         // global horizontal
+  double air_temperature_C = 0.0;
+  double relative_humidity_percent = 0.0;
+  double wind_speed_m_s = 0.0;
+  double sky_longwave_W_m2 = 0.0;  // downwelling longwave on a horizontal surface
+};
+
+// One ForcingStep per step of `period`.
+// - Files: each step takes the record of the hour covering it ((h-1, h], held for radiation,
+//   interpolated for state variables: sky/weather_series.h). With steps of an hour or more
+//   the sun is taken at the middle of that hour, where hourly radiation totals are centred;
+//   with shorter steps at the step itself. Where the file lacks direct or diffuse irradiance,
+//   global is split by Erbs et al. (1982) (sky/diffuse_split.h); where it lacks sky longwave,
+//   the EnergyPlus clear/cloudy-sky formula (sky/sky_longwave.h) is used with the file's
+//   dew point and opaque sky cover (0 tenths when missing).
+// - Clear sky: the sun at the step itself; Ineichen-Perez irradiance for the site's
+//   elevation and the source's Linke turbidity, the daily air-temperature cycle, constant
+//   humidity and wind, and EnergyPlus sky longwave for a clear sky (N = 0).
+// Throws InputError naming the file and row when the file does not cover a step or a needed
+// value is missing. Notes that are not errors (a file's site more than 1 degree from the
+// scene's) are appended to `warnings` when given.
+std::vector<ForcingStep> compute_forcing(const Site& site, const SimulationPeriod& period,
+                                         const WeatherSource& source,
+                                         std::vector<std::string>* warnings = nullptr);
+
+// Day of the year, 1 on January 1.
+int day_of_year(int year, int month, int day);
+
+}  // namespace urbanray::sky
