@@ -1,6 +1,8 @@
-// Whole-string number parsing for scene and QUIC input: std::from_chars on the full text (no
-// locale, no partial matches: "12m" is an error, not 12), surrounding blanks ignored.
+// Number lists and number error messages for scene and QUIC input. The numbers themselves are
+// parsed by core/number_parsing.h (whole strings, no locale).
 #pragma once
+
+#include "core/number_parsing.h"
 
 // format_number (core/number_format.h) writes numbers back: scene files written from it
 // round-trip bit for bit.
@@ -15,9 +17,6 @@
 
 namespace urbanray::scene {
 
-// The text without leading and trailing blanks (space, tab, CR, LF).
-std::string_view trim_blanks(std::string_view text);
-
 // A word of a blank-separated list and its offset in the list's text.
 struct Word {
   std::string_view text;
@@ -25,14 +24,6 @@ struct Word {
 };
 // The blank-separated words of `text`, in order.
 std::vector<Word> split_at_blanks(std::string_view text);
-
-// A finite double, or nullopt when the text is not a number or is "inf"/"nan".
-std::optional<double> parse_finite_double(std::string_view text);
-// Whether from_chars reads the whole text as a double, finite or not (to tell "abc" from
-// "inf" in error messages).
-bool parses_as_double(std::string_view text);
-std::optional<std::int64_t> parse_int64(std::string_view text);
-std::optional<std::uint64_t> parse_uint64(std::string_view text);
 
 // "expected a number, got 'abc'" or "expected a finite number, got 'inf'", for a text that
 // parse_finite_double rejected.

@@ -8,6 +8,8 @@
 
 #include "core/input_error.h"
 #include "core/number_format.h"
+#include "core/number_parsing.h"
+#include "sky/local_time.h"
 #include "sky/weather_text.h"
 
 namespace urbanray::sky {
@@ -96,7 +98,7 @@ class EpwParser {
     const std::string name = upper(trimmed(fields.front().text));
     if (name == expected) return;
     std::string got = trimmed(fields.front().text);
-    if (detail::parse_int(got)) {
+    if (parse_int(got)) {
       got = "a data row";
     } else {
       got = "'" + got + "'";
@@ -110,7 +112,7 @@ class EpwParser {
 
   double location_number(const TextLine& line, const TextField& field, const char* what,
                          double low, double high, const char* unit) const {
-    const auto value = detail::parse_finite_double(field.text);
+    const auto value = parse_finite_double(field.text);
     const std::string range = format_number(low) + " to " + format_number(high) + " " + unit;
     if (!value) {
       throw InputError(at(line.number, field.column),
@@ -144,7 +146,7 @@ class EpwParser {
 
   void check_data_periods(const TextLine& line, const std::vector<TextField>& fields) const {
     if (fields.size() < 3) return;
-    const auto per_hour = detail::parse_int(fields[2].text);
+    const auto per_hour = parse_int(fields[2].text);
     if (per_hour && *per_hour != 1) {
       throw InputError(at(line.number, fields[2].column),
                        "DATA PERIODS: " + std::to_string(*per_hour) +
@@ -155,7 +157,7 @@ class EpwParser {
 
   int date_field(const TextLine& line, const TextField& field, std::size_t index,
                  const char* what, int low, int high, const std::string& context = {}) const {
-    const auto value = detail::parse_int(field.text);
+    const auto value = parse_int(field.text);
     const std::string head = "field " + std::to_string(index) + " (" + what + "): ";
     if (!value) {
       throw InputError(at(line.number, field.column),
@@ -185,7 +187,7 @@ class EpwParser {
     const TextField& field = fields[spec.index];
     const std::string head =
         "field " + std::to_string(spec.index) + " (" + spec.name + ", " + spec.unit + "): ";
-    const auto value = detail::parse_finite_double(field.text);
+    const auto value = parse_finite_double(field.text);
     if (!value) {
       throw InputError(at(line.number, field.column),
                        head + "expected a number, got '" + trimmed(field.text) + "'");
@@ -212,7 +214,7 @@ class EpwParser {
     record.year = date_field(line, fields[0], 0, "year", 1, 9999);
     record.month = date_field(line, fields[1], 1, "month", 1, 12);
     record.day = date_field(line, fields[2], 2, "day", 1,
-                            detail::days_in_month(record.year, record.month),
+                            days_in_month(record.year, record.month),
                             " for month " + std::to_string(record.month) + " of " +
                                 std::to_string(record.year));
     record.hour = date_field(line, fields[3], 3, "hour", 1, 24);

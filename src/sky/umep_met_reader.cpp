@@ -28,6 +28,8 @@
 
 #include "core/input_error.h"
 #include "core/number_format.h"
+#include "core/number_parsing.h"
+#include "sky/local_time.h"
 #include "sky/weather_text.h"
 
 namespace urbanray::sky {
@@ -88,7 +90,7 @@ class UmepParser {
   FileLocation at(int line, int column) const { return FileLocation{path_, line, column}; }
 
   double number(const TextLine& line, const TextWord& word, std::size_t index) const {
-    const auto value = detail::parse_finite_double(word.text);
+    const auto value = parse_finite_double(word.text);
     if (!value) {
       throw InputError(at(line.number, word.column),
                        "column " + std::to_string(index + 1) + " (" + kColumnNames[index] +
@@ -99,7 +101,7 @@ class UmepParser {
 
   int whole(const TextLine& line, const TextWord& word, std::size_t index, int low, int high,
             const std::string& context = {}) const {
-    const auto value = detail::parse_int(word.text);
+    const auto value = parse_int(word.text);
     const std::string head =
         "column " + std::to_string(index + 1) + " (" + kColumnNames[index] + "): ";
     if (!value) {
@@ -139,15 +141,15 @@ class UmepParser {
     WeatherRecord record;
     record.where = at(line.number, 0);
     record.year = whole(line, words[0], 0, 1, 9999);
-    const int days = detail::is_leap_year(record.year) ? 366 : 365;
+    const int days = is_leap_year(record.year) ? 366 : 365;
     const int day_of_year = whole(line, words[1], 1, 1, days,
                                   " for " + std::to_string(record.year));
     const int it = whole(line, words[2], 2, 0, 23);
     whole(line, words[3], 3, 0, 59);  // imin: checked, not used (see the top of this file)
     int month = 1;
     int day = day_of_year;
-    while (day > detail::days_in_month(record.year, month)) {
-      day -= detail::days_in_month(record.year, month);
+    while (day > days_in_month(record.year, month)) {
+      day -= days_in_month(record.year, month);
       ++month;
     }
     record.month = month;

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/check.h"
-#include "sky/weather_text.h"
+#include "sky/local_time.h"
 
 namespace urbanray::sky {
 namespace {
@@ -15,7 +15,7 @@ bool holds(const WeatherRecord& record, int month, int day, int hour) {
 // Day of the year (1-based) of month/day in a calendar with or without February 29.
 int day_of_year(int month, int day, bool leap) {
   int days = day;
-  for (int m = 1; m < month; ++m) days += detail::days_in_month(leap ? 2000 : 2001, m);
+  for (int m = 1; m < month; ++m) days += days_in_month(leap ? 2000 : 2001, m);
   return days;
 }
 
@@ -78,7 +78,7 @@ struct MonthDay {
 MonthDay previous_day(int month, int day) {
   if (day > 1) return {month, day - 1};
   if (month == 1) return {12, 31};
-  return {month - 1, detail::days_in_month(2000, month - 1)};
+  return {month - 1, days_in_month(2000, month - 1)};
 }
 
 }  // namespace

@@ -9,30 +9,6 @@
 #include "core/input_error.h"
 
 namespace urbanray::sky::detail {
-namespace {
-
-std::string_view trim(std::string_view text) {
-  constexpr std::string_view kBlanks = " \t\r\n";
-  const auto first = text.find_first_not_of(kBlanks);
-  if (first == std::string_view::npos) return {};
-  return text.substr(first, text.find_last_not_of(kBlanks) - first + 1);
-}
-
-template <typename T>
-std::optional<T> parse_whole(std::string_view text) {
-  text = trim(text);
-  if (text.empty()) return std::nullopt;
-  // from_chars rejects a leading '+', which some writers emit.
-  if (text.front() == '+' && text.size() > 1 && text[1] != '-') text.remove_prefix(1);
-  T value{};
-  const char* end = text.data() + text.size();
-  const auto [ptr, error] = std::from_chars(text.data(), end, value);
-  if (error != std::errc() || ptr != end) return std::nullopt;
-  return value;
-}
-
-}  // namespace
-
 std::string read_text_file(const std::filesystem::path& path, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -121,23 +97,6 @@ std::vector<TextWord> split_words(std::string_view line) {
     words.push_back({line.substr(start, end - start), static_cast<int>(start) + 1});
   }
   return words;
-}
-
-std::optional<double> parse_finite_double(std::string_view text) {
-  const auto value = parse_whole<double>(text);
-  if (!value || !std::isfinite(*value)) return std::nullopt;
-  return value;
-}
-
-std::optional<int> parse_int(std::string_view text) { return parse_whole<int>(text); }
-
-bool is_leap_year(int year) { return (year % 4 == 0 && year % 100 != 0) || year % 400 == 0; }
-
-int days_in_month(int year, int month) {
-  static constexpr int kDays[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-  if (month < 1 || month > 12) return 0;
-  if (month == 2 && is_leap_year(year)) return 29;
-  return kDays[month - 1];
 }
 
 }  // namespace urbanray::sky::detail

@@ -1,6 +1,6 @@
 // Text plumbing shared by the weather-file readers (EPW, UMEP met): reading a file whole,
-// splitting it into lines (LF or CRLF), CSV fields with quotes honoured, whole-string number
-// parsing and the civil calendar. Internal to the sky module.
+// splitting it into lines (LF or CRLF), and CSV fields with quotes honoured. Internal to the
+// sky module; numbers are parsed by core/number_parsing.h, dates by sky/local_time.h.
 #pragma once
 
 #include <filesystem>
@@ -39,13 +39,5 @@ struct TextWord {
 };
 // The blank-separated (space, tab) words of one line.
 std::vector<TextWord> split_words(std::string_view line);
-
-// Whole-string parsing, surrounding blanks ignored, no locale: "12m" is not a number.
-std::optional<double> parse_finite_double(std::string_view text);
-std::optional<int> parse_int(std::string_view text);
-
-bool is_leap_year(int year);
-// 28-31; 0 for a month outside 1-12.
-int days_in_month(int year, int month);
 
 }  // namespace urbanray::sky::detail

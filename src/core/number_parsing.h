@@ -1,0 +1,24 @@
+// Whole-string number parsing for every input file (scene XML, QUIC, EPW, UMEP): std::from_chars
+// on the full text — no locale, no partial matches ("12m" is not 12) — with surrounding blanks
+// ignored and a leading '+' accepted (some writers emit one).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+namespace urbanray {
+
+// The text without leading and trailing blanks (space, tab, CR, LF).
+std::string_view trim_blanks(std::string_view text);
+
+// A finite double, or nullopt when the text is not a number or is "inf"/"nan".
+std::optional<double> parse_finite_double(std::string_view text);
+// Whether the whole text reads as a double, finite or not (to tell "abc" from "inf" in
+// error messages).
+bool parses_as_double(std::string_view text);
+std::optional<int> parse_int(std::string_view text);
+std::optional<std::int64_t> parse_int64(std::string_view text);
+std::optional<std::uint64_t> parse_uint64(std::string_view text);
+
+}  // namespace urbanray
