@@ -3,6 +3,8 @@
 // file:line:column, and the lookups of weather_series.h on a typical year.
 #include <gtest/gtest.h>
 
+#include "input_error_assertions.h"
+
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -28,23 +30,7 @@ WeatherSeries read_shared(const std::filesystem::path& path) {
   return read_epw(path);
 }
 
-// Runs `read` expecting an InputError at line:column whose message contains `text`.
-::testing::AssertionResult fails_with(const std::function<void()>& read, int line, int column,
-                                      const std::string& text) {
-  try {
-    read();
-  } catch (const InputError& error) {
-    if (error.location().line != line || error.location().column != column ||
-        error.message().find(text) == std::string::npos) {
-      return ::testing::AssertionFailure()
-             << "got " << error.what() << " (line " << error.location().line << ", column "
-             << error.location().column << "); expected " << line << ":" << column << " '"
-             << text << "'";
-    }
-    return ::testing::AssertionSuccess();
-  }
-  return ::testing::AssertionFailure() << "no InputError thrown; expected '" << text << "'";
-}
+using testing::fails_with;
 
 ::testing::AssertionResult epw_fails(const std::string& fixture, int line, int column,
                                      const std::string& text) {

@@ -2,6 +2,8 @@
 // checked against the sun, a fixture of our own (leap day, missing codes, kPa), every error.
 #include <gtest/gtest.h>
 
+#include "input_error_assertions.h"
+
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -29,19 +31,7 @@ WeatherSeries read_shared(const std::filesystem::path& path) {
 
 ::testing::AssertionResult umep_fails(const std::string& fixture, int line, int column,
                                       const std::string& text) {
-  try {
-    read_umep_met(kFixtures / fixture, 1.0);
-  } catch (const InputError& error) {
-    if (error.location().line != line || error.location().column != column ||
-        error.message().find(text) == std::string::npos) {
-      return ::testing::AssertionFailure()
-             << "got " << error.what() << " (line " << error.location().line << ", column "
-             << error.location().column << "); expected " << line << ":" << column << " '"
-             << text << "'";
-    }
-    return ::testing::AssertionSuccess();
-  }
-  return ::testing::AssertionFailure() << "no InputError thrown; expected '" << text << "'";
+  return testing::fails_with([&] { read_umep_met(kFixtures / fixture, 1.0); }, line, column, text);
 }
 
 TEST(UmepMetReader, GothenburgJuly26EndToEnd) {
