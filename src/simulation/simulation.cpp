@@ -1,0 +1,50 @@
+#include "simulation/simulation.h"
+
+#include "core/check.h"
+
+namespace urbanray::simulation {
+
+void Model::setup(Simulation&) {}
+void Model::initialise(Simulation&) {}
+void Model::finish(Simulation&) {}
+
+Simulation::Simulation(const mesh::Mesh& mesh, std::size_t element_count,
+                       const rt::RayTracer& tracer, std::vector<sky::ForcingStep> forcing,
+                       double step_s)
+    : mesh_(mesh),
+      tracer_(tracer),
+      forcing_(std::move(forcing)),
+      step_s_(step_s),
+      state_(element_count) {
+  UR_CHECK(step_s > 0.0, "a positive step");
+}
+
+void Simulation::run() {
+  seconds_.assign(models_.size(), 0.0);
+  using Clock = std::chrono::steady_clock;
+  // Each phase through every model in order, timing each model's share.
+  const auto for_each_model = [&](auto&& call) {
+    for (std::size_t m = 0; m < models_.size(); ++m) {
+      const auto start = Clock::now();
+      call(*models_[m]);
+      seconds_[m] += std::chrono::duration<double>(Clock::now() - start).count();
+    }
+  };
+  for_each_model([&](Model& model) { model.setup(*this); });
+  for_each_model([&](Model& model) { model.initialise(*this); });
+  for (std::size_t i = 0; i < forcing_.size(); ++i) {
+    const StepContext step{i, forcing_.size(), step_s_, &forcing_[i]};
+    for_each_model([&](Model& model) { model.step(*this, step); });
+  }
+  for_each_model([&](Model& model) { model.finish(*this); });
+}
+
+std::vector<Simulation::ModelTime> Simulation::model_times() const {
+  std::vector<ModelTime> times;
+  for (std::size_t m = 0; m < models_.size(); ++m) {
+    times.push_back({std::string(models_[m]->name()), m < seconds_.size() ? seconds_[m] : 0.0});
+  }
+  return times;
+}
+
+}  // namespace urbanray::simulation

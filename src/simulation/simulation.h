@@ -1,0 +1,61 @@
+// A simulation owns the pipeline of one run: the scene's mesh and elements, the ray tracer,
+// the forcing per step, the per-element field state, and the models joined in order.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "rt/ray_tracer.h"
+#include "simulation/field_state.h"
+#include "simulation/model.h"
+#include "sky/forcing.h"
+
+namespace urbanray::simulation {
+
+class Simulation {
+ public:
+  // The mesh and ray tracer must outlive the simulation. element_count: the physics arrays'
+  // length (patches x materials; one per patch with material detail off).
+  Simulation(const mesh::Mesh& mesh, std::size_t element_count, const rt::RayTracer& tracer,
+             std::vector<sky::ForcingStep> forcing, double step_s);
+
+  // Joins a model at the end of the pipeline and returns it, so that later models can be
+  // given its field handles.
+  template <typename M>
+  M& add(std::unique_ptr<M> model) {
+    M& added = *model;
+    models_.push_back(std::move(model));
+    return added;
+  }
+
+  // setup and initialise every model, run every step through every model in order, finish.
+  void run();
+
+  const mesh::Mesh& mesh() const { return mesh_; }
+  const rt::RayTracer& ray_tracer() const { return tracer_; }
+  const std::vector<sky::ForcingStep>& forcing() const { return forcing_; }
+  FieldState& state() { return state_; }
+  const FieldState& state() const { return state_; }
+
+  // Wall-clock seconds spent in each model (setup to finish), in pipeline order.
+  struct ModelTime {
+    std::string name;
+    double seconds = 0.0;
+  };
+  std::vector<ModelTime> model_times() const;
+
+ private:
+  const mesh::Mesh& mesh_;
+  const rt::RayTracer& tracer_;
+  std::vector<sky::ForcingStep> forcing_;
+  double step_s_;
+  FieldState state_;
+  std::vector<std::unique_ptr<Model>> models_;
+  std::vector<double> seconds_;
+};
+
+}  // namespace urbanray::simulation

@@ -1,0 +1,3 @@
+urbanray_test(urbanray_simulation_tests
+  SOURCES simulation_test.cpp
+  DEPS urbanray::simulation urbanray::rt)
