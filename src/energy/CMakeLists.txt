@@ -1,0 +1,8 @@
+# The energy module: multilayer constructions, implicit 1-D conduction, exterior convection
+# and the per-surface energy balance.
+urbanray_module(energy
+  SOURCES
+    construction.cpp tridiagonal.cpp conduction_solver.cpp convection.cpp
+    surface_energy_balance.cpp
+  PUBLIC_DEPS urbanray::core
+)
