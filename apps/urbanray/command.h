@@ -17,5 +17,6 @@ void add_import_command(CLI::App& app, CommandAction& action);
 void add_run_command(CLI::App& app, CommandAction& action);
 void add_sun_command(CLI::App& app, CommandAction& action);
 void add_weather_command(CLI::App& app, CommandAction& action);
+void add_viewfactors_command(CLI::App& app, CommandAction& action);
 
 }  // namespace urbanray::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   cli::add_run_command(app, action);
   cli::add_sun_command(app, action);
   cli::add_weather_command(app, action);
+  cli::add_viewfactors_command(app, action);
 
   try {
     app.parse(argc, argv);

@@ -8,6 +8,7 @@ urbanray_module(mesh
     trapezoid_clip.cpp
     face_patcher.cpp
     mesh.cpp
+    element.cpp
   PUBLIC_DEPS urbanray::core urbanray::materials
   PRIVATE_DEPS TBB::tbb
 )

@@ -1,5 +1,5 @@
 urbanray_module(output
-  SOURCES patch_table.cpp scene_summary.cpp forcing_table.cpp
-  PUBLIC_DEPS urbanray::core urbanray::materials urbanray::mesh urbanray::sky
+  SOURCES patch_table.cpp scene_summary.cpp forcing_table.cpp viewfactor_tables.cpp
+  PUBLIC_DEPS urbanray::core urbanray::materials urbanray::mesh urbanray::sky urbanray::viewfactor
   PRIVATE_DEPS nlohmann_json::nlohmann_json
 )

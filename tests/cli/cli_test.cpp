@@ -242,4 +242,22 @@ TEST_F(Cli, WeatherWritesOneRowPerStep) {
   EXPECT_FALSE(fs::exists(csv2));
 }
 
+TEST_F(Cli, ViewfactorsWritesPatchAndPairTables) {
+  const auto out = dir_ / "vf";
+  const auto result =
+      run_urbanray("viewfactors " + scene_.string() + " --out " + out.string() + " --rays-per-point 16");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  std::istringstream patches(read_file(out / "patches.csv"));
+  std::string header;
+  std::getline(patches, header);
+  EXPECT_EQ(header,
+            "patch_id,building_id,surface,face_id,cx_m,cy_m,cz_m,nx,ny,nz,area_m2,material,"
+            "sky_view_factor,sky_view_factor_stderr");
+  std::istringstream pairs(read_file(out / "viewfactors.csv"));
+  std::getline(pairs, header);
+  EXPECT_EQ(header, "from_patch,to_patch,F,F_stderr");
+  std::string row;
+  EXPECT_TRUE(static_cast<bool>(std::getline(pairs, row)));  // buildings see each other and the ground
+}
+
 }  // namespace

@@ -1,0 +1,13 @@
+# The view-factor model: sample points, sunlit fractions, sky view factors with Tregenza bins
+# and sparse element-to-element view factors, all by ray-traced Monte Carlo sampling.
+urbanray_module(viewfactor
+  SOURCES
+    sample_points.cpp
+    hemisphere_sampling.cpp
+    tregenza_bin.cpp
+    sky_view.cpp
+    element_factors.cpp
+    sunlit_fraction.cpp
+    view_factors.cpp
+  PUBLIC_DEPS urbanray::core urbanray::mesh urbanray::rt urbanray::sky
+)

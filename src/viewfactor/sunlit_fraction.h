@@ -1,0 +1,33 @@
+// Sunlit fraction per element: the share of its sample points whose shadow ray toward the sun
+// reaches the sky unoccluded (QES's evenly distributed points; one shadow ray per point and
+// sun direction). A point whose surface faces away from the sun (cos incidence <= 0) is not
+// lit, whatever lies in between.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/vec.h"
+#include "mesh/element.h"
+#include "rt/ray_tracer.h"
+#include "viewfactor/sample_points.h"
+
+namespace urbanray::viewfactor {
+
+struct SunlitFractions {
+  std::size_t element_count = 0;
+  // Direction-major: fraction of element e lit by sun direction s at [s * element_count + e].
+  std::vector<double> fraction;
+
+  double at(std::size_t sun_index, std::uint32_t element) const {
+    return fraction[sun_index * element_count + element];
+  }
+};
+
+// sun_directions: unit vectors toward the sun (x east, y north, z up).
+SunlitFractions sunlit_fractions(const SamplePoints& samples, const mesh::ElementTable& elements,
+                                 const rt::RayTracer& tracer,
+                                 std::span<const Vec3> sun_directions);
+
+}  // namespace urbanray::viewfactor

@@ -1,0 +1,53 @@
+// The view-factor model's entry point: sample points on every patch, M cosine-weighted
+// hemisphere rays from each, traced in large batches through the RayTracer interface (so the
+// backend's parallelism is used), and from the very same rays the sky view factor, the
+// Tregenza sky bins and the sparse element-to-element factors. Closure holds per element by
+// construction: every ray lands in exactly one of sky, an element, or beyond the domain, so
+//   sky_view_factor + sum_j F_ij + beyond_domain_fraction = 1
+// up to floating-point rounding.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "mesh/element.h"
+#include "mesh/mesh.h"
+#include "rt/ray_tracer.h"
+#include "viewfactor/element_factors.h"
+#include "viewfactor/sample_points.h"
+#include "viewfactor/sky_view.h"
+
+namespace urbanray::viewfactor {
+
+// What a ray that hits nothing while pointing below the horizon (it left the modelled domain
+// sideways) stands for.
+enum class BelowHorizonMiss : std::uint8_t {
+  ground_beyond_domain,  // reported as beyond_domain_fraction (the default)
+  sky,                   // counted as sky view (not binned: the Tregenza sky is above z = 0)
+};
+
+struct ViewFactorSettings {
+  int sample_grid_n = 4;     // N x N sample points per patch
+  int rays_per_point = 64;   // M hemisphere rays per sample point (a square is stratified fully)
+  std::size_t rays_per_batch = 65536;  // rays handed to the ray tracer per call
+  BelowHorizonMiss below_horizon_miss = BelowHorizonMiss::ground_beyond_domain;
+};
+
+struct ViewFactors {
+  SamplePoints samples;
+  SkyView sky;
+  ElementFactors factors;
+  std::uint64_t rays_traced = 0;
+};
+
+// Deterministic: the same inputs and seed give bit-identical results for any thread count
+// (one random stream per sample point; accumulation in point order).
+ViewFactors compute_view_factors(const mesh::Mesh& mesh, const mesh::ElementTable& elements,
+                                 const rt::RayTracer& tracer, const ViewFactorSettings& settings,
+                                 std::uint64_t seed);
+
+// How far ray origins are lifted off their surface along its normal, so a ray cannot hit the
+// surface it starts on through float rounding: 1e-4 m plus a few float ulps of the coordinate.
+double ray_origin_offset_m(const Vec3& position_m);
+
+}  // namespace urbanray::viewfactor

@@ -1,0 +1,13 @@
+# The view-factor suite: analytic configuration factors (Howell C-11, C-14, the infinite
+# street canyon), closure, reciprocity, sunlit fractions and determinism, on the default
+# (fastest built) ray-tracing backend.
+urbanray_test(urbanray_viewfactor_tests
+  SOURCES
+    view_factor_scenes.cpp
+    sample_points_test.cpp
+    tregenza_bin_test.cpp
+    analytic_view_factor_test.cpp
+    street_canyon_test.cpp
+    sunlit_fraction_test.cpp
+    determinism_test.cpp
+  DEPS urbanray::viewfactor urbanray::mesh urbanray::rt urbanray::sky TBB::tbb)
