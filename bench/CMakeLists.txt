@@ -6,12 +6,13 @@ if(NOT TARGET urbanray_test_support)
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/support ${CMAKE_CURRENT_BINARY_DIR}/support)
 endif()
 
-set(urbanray_bench_rt_sources bench_main.cpp rt_bench.cpp bench_cities.cpp)
+set(urbanray_bench_rt_sources bench_main.cpp rt_bench.cpp bench_cities.cpp viewfactor_bench.cpp)
 if(URBANRAY_WITH_EMBREE)
   list(APPEND urbanray_bench_rt_sources raw_embree_bench.cpp)
 endif()
 add_executable(urbanray_bench_rt ${urbanray_bench_rt_sources})
-target_link_libraries(urbanray_bench_rt PRIVATE urbanray::rt urbanray::mesh urbanray_test_support
+target_link_libraries(urbanray_bench_rt PRIVATE urbanray::rt urbanray::mesh urbanray::viewfactor
+                      urbanray_test_support
                       TBB::tbb benchmark::benchmark)
 if(URBANRAY_WITH_EMBREE)
   target_link_libraries(urbanray_bench_rt PRIVATE embree)

@@ -58,6 +58,15 @@ int main(int argc, char** argv) {
         building_count);
 #endif
   }
+  // View-factor sampling against raw Embree on the same rays (10,000 boxes would take
+  // ~100M rays an iteration: left out).
+  for (const long building_count : {4L, 1000L}) {
+    add("ViewFactors_Sampling", urbanray::bench::BM_ViewFactors_Sampling, building_count);
+#ifdef URBANRAY_BENCH_RAW_EMBREE
+    add("RawEmbree_ViewFactorRays_ClosestHit",
+        urbanray::bench::BM_RawEmbree_ViewFactorRays_ClosestHit, building_count);
+#endif
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

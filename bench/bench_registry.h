@@ -10,10 +10,14 @@ namespace urbanray::bench {
 void BM_Interface_WallRays_Occluded(benchmark::State& state);
 void BM_Interface_WallRays_ClosestHit(benchmark::State& state);
 void BM_Interface_CameraRays_ClosestHit(benchmark::State& state);
+// The whole view-factor model (viewfactor_bench.cpp), rays per second.
+void BM_ViewFactors_Sampling(benchmark::State& state);
 #ifdef URBANRAY_BENCH_RAW_EMBREE
 void BM_RawEmbree_WallRays_Occluded(benchmark::State& state);
 void BM_RawEmbree_WallRays_ClosestHit(benchmark::State& state);
 void BM_RawEmbree_CameraRays_ClosestHit(benchmark::State& state);
+// Raw Embree on exactly the rays the view-factor model traced.
+void BM_RawEmbree_ViewFactorRays_ClosestHit(benchmark::State& state);
 #endif
 
 }  // namespace urbanray::bench

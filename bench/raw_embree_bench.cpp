@@ -19,6 +19,7 @@
 
 #include "bench_cities.h"
 #include "bench_registry.h"
+#include "viewfactor_bench.h"
 
 namespace urbanray::bench {
 namespace {
@@ -177,6 +178,11 @@ void BM_RawEmbree_WallRays_ClosestHit(benchmark::State& state) {
 void BM_RawEmbree_CameraRays_ClosestHit(benchmark::State& state) {
   run_intersect(state, bench_city(static_cast<std::size_t>(state.range(0))).camera_rays,
                 RTC_INTERSECT_CONTEXT_FLAG_COHERENT);
+}
+
+void BM_RawEmbree_ViewFactorRays_ClosestHit(benchmark::State& state) {
+  run_intersect(state, view_factor_rays(static_cast<std::size_t>(state.range(0))),
+                RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT);
 }
 
 }  // namespace urbanray::bench

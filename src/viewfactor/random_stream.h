@@ -1,11 +1,11 @@
-// Deterministic random numbers for the view-factor sampling. std::mt19937_64 is specified
-// bit-exactly by the standard, but std::uniform_real_distribution is not (its output differs
-// between standard libraries), so the mapping to [0, 1) is our own: the top 53 bits of a draw
-// times 2^-53 (every double in [0, 1) on that grid equally likely).
+// Deterministic random numbers for the view-factor sampling: SplitMix64 (Steele, Lea & Flood
+// 2014), fully specified here so results are the same with every standard library, and with
+// a state of one word, so that the one stream per sample point costs nothing to start
+// (std::mt19937_64's 312-word seeding took a fifth of the view-factor time). It passes
+// BigCrush (ibid.). The mapping to [0, 1) is the top 53 bits of a draw times 2^-53.
 #pragma once
 
 #include <cstdint>
-#include <random>
 
 namespace urbanray::viewfactor {
 
@@ -23,12 +23,20 @@ constexpr std::uint64_t mix_seed(std::uint64_t x) {
 class RandomStream {
  public:
   RandomStream(std::uint64_t seed, std::uint64_t purpose, std::uint64_t index)
-      : engine_(mix_seed(mix_seed(mix_seed(seed) ^ purpose) ^ index)) {}
+      : state_(mix_seed(mix_seed(mix_seed(seed) ^ purpose) ^ index)) {}
 
-  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  // SplitMix64's next(): advance by the golden-ratio increment, output the finalised state.
+  std::uint64_t next() {
+    state_ += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = state_;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
  private:
-  std::mt19937_64 engine_;
+  std::uint64_t state_;
 };
 
 // Stream purposes, so the sample-point and ray streams never coincide.

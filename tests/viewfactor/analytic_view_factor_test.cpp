@@ -29,15 +29,16 @@ void expect_closure(const ViewFactors& vf) {
 }
 
 // The default sample count is per patch (4 x 4 points x 64 rays). A whole 1 m square as one
-// patch has only 1024 rays, whose standard error (about 1 % of F = 0.2 even with the
-// stratification) cannot promise 1 %; so the squares are cut into 0.125 m patches (65536 rays a square), as a scene
+// patch has only 1024 rays, whose standard error (several % of F = 0.2) cannot promise 1 %;
+// so the squares are cut into 1/32 m patches (1024 patches, ~1M rays a square), as a scene
 // with a finer patch size would be, and the square-to-square factor is their area-weighted
-// sum (group_factor).
-constexpr double kFinePatchM = 0.125;
+// sum (group_factor). Its standard error is then ~0.2 % of F: the 1 % bound holds at ~5
+// standard errors, for any seed rather than by the luck of one.
+constexpr double kFinePatchM = 1.0 / 32.0;
 
 TEST(AnalyticViewFactor, OpposedUnitSquaresMatchHowellC11) {
   const auto p = prepare(testing::opposed_unit_squares(kFinePatchM));
-  ASSERT_EQ(p.mesh->patches.size(), 128u);
+  ASSERT_EQ(p.mesh->patches.size(), 2048u);
   const ViewFactors vf = compute_view_factors(*p.mesh, p.elements, *p.tracer, {}, kSeed);
   const auto bottom = testing::elements_of_surface(*p.mesh, p.elements, 0);
   const auto top = testing::elements_of_surface(*p.mesh, p.elements, 1);
@@ -57,7 +58,7 @@ TEST(AnalyticViewFactor, OpposedUnitSquaresMatchHowellC11) {
 
 TEST(AnalyticViewFactor, PerpendicularUnitSquaresMatchHowellC14) {
   const auto p = prepare(testing::perpendicular_unit_squares(kFinePatchM));
-  ASSERT_EQ(p.mesh->patches.size(), 128u);
+  ASSERT_EQ(p.mesh->patches.size(), 2048u);
   const ViewFactors vf = compute_view_factors(*p.mesh, p.elements, *p.tracer, {}, kSeed);
   const auto floor = testing::elements_of_surface(*p.mesh, p.elements, 0);
   const auto wall = testing::elements_of_surface(*p.mesh, p.elements, 1);

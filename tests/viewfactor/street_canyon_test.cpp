@@ -15,6 +15,10 @@ namespace {
 constexpr double kWidthM = 1.0;
 constexpr double kHeightM = 1.0;
 constexpr double kLengthM = 40.0;
+// Patches of 1/8 m at the default per-patch counts (16 points x 64 rays): the middle section's
+// 640 patches per surface put the standard error near 0.2% of each factor, so the 1% bound
+// holds at about 5 standard errors, not by the luck of one seed.
+constexpr double kPatchSizeM = 0.125;
 // H/W = 1: floor->sky = sqrt(1 + (H/W)^2) - H/W, wall->wall = sqrt(1 + (W/H)^2) - W/H,
 // wall->sky = (1 - wall->wall) / 2.
 const double kFloorSky = std::sqrt(2.0) - 1.0;
@@ -25,7 +29,7 @@ class StreetCanyon : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     prepared_ = new testing::Prepared(
-        testing::prepare(testing::street_canyon(kWidthM, kHeightM, kLengthM)));
+        testing::prepare(testing::street_canyon(kWidthM, kHeightM, kLengthM, kPatchSizeM)));
     vf_ = new ViewFactors(
         compute_view_factors(*prepared_->mesh, prepared_->elements, *prepared_->tracer, {}, 7));
   }

@@ -44,13 +44,15 @@ scene::Scene perpendicular_unit_squares(double patch_size_m) {
                   patch_size_m);
 }
 
-scene::Scene street_canyon(double width_m, double height_m, double length_m) {
+scene::Scene street_canyon(double width_m, double height_m, double length_m,
+                           double patch_size_m) {
   const double w = width_m;
   const double h = height_m;
   const double l = length_m;
   return scene_of({surface("floor", {{0, 0, 0}, {l, 0, 0}, {l, w, 0}, {0, w, 0}}),
                    surface("south_wall", {{0, 0, 0}, {0, 0, h}, {l, 0, h}, {l, 0, 0}}),
-                   surface("north_wall", {{0, w, 0}, {l, w, 0}, {l, w, h}, {0, w, h}})});
+                   surface("north_wall", {{0, w, 0}, {l, w, 0}, {l, w, h}, {0, w, h}})},
+                  patch_size_m);
 }
 
 }  // namespace urbanray::viewfactor::testing

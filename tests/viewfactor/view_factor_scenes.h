@@ -33,7 +33,8 @@ scene::Scene opposed_unit_squares(double patch_size_m = 1.0);
 scene::Scene perpendicular_unit_squares(double patch_size_m = 1.0);
 // A street canyon along x of the given length: floor y in [0, W] at z = 0, walls at y = 0 and
 // y = W of height H, all facing into the canyon.
-scene::Scene street_canyon(double width_m, double height_m, double length_m);
+scene::Scene street_canyon(double width_m, double height_m, double length_m,
+                           double patch_size_m = 1.0);
 
 }  // namespace urbanray::viewfactor::testing
 
