@@ -1,5 +1,5 @@
 add_executable(urbanray
-  main.cpp output_path.cpp command_info.cpp command_patches.cpp command_import.cpp
+  main.cpp output_path.cpp backend_option.cpp command_info.cpp command_patches.cpp command_import.cpp
   command_run.cpp command_sun.cpp command_weather.cpp command_viewfactors.cpp)
 target_include_directories(urbanray PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(urbanray PRIVATE urbanray::output urbanray::scene urbanray::mesh

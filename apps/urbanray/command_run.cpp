@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "apps/urbanray/backend_option.h"
 #include "apps/urbanray/command.h"
 #include "apps/urbanray/output_path.h"
 #include "core/atomic_file.h"
@@ -20,16 +21,13 @@ void add_run_command(CLI::App& app, CommandAction& action) {
   struct Options {
     std::string scene_path;
     std::string output_directory;
-    std::string backend = rt::default_backend();
+    std::string backend;
   };
   auto options = std::make_shared<Options>();
   auto* command = app.add_subcommand("run", "Run a scene and write its results to a folder");
   command->add_option("scene", options->scene_path, "Scene file (XML, version 1)")->required();
   command->add_option("--out", options->output_directory, "Folder for the results")->required();
-  std::string backends;
-  for (const auto& name : rt::built_backends()) backends += (backends.empty() ? "" : ", ") + name;
-  command->add_option("--backend", options->backend, "Ray-tracing backend; built: " + backends)
-      ->capture_default_str();
+  add_backend_option(*command, options->backend);
   command->callback([options, &action] {
     action = [options] {
       const auto scene = scene::load_scene(options->scene_path);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "apps/urbanray/backend_option.h"
 #include "apps/urbanray/command.h"
 #include "apps/urbanray/output_path.h"
 #include "core/atomic_file.h"
@@ -23,7 +24,7 @@ void add_viewfactors_command(CLI::App& app, CommandAction& action) {
   struct Options {
     std::string scene_path;
     std::string output_directory;
-    std::string backend = rt::default_backend();
+    std::string backend;
     int sample_grid_n = viewfactor::ViewFactorSettings{}.sample_grid_n;
     int rays_per_point = viewfactor::ViewFactorSettings{}.rays_per_point;
   };
@@ -42,10 +43,7 @@ void add_viewfactors_command(CLI::App& app, CommandAction& action) {
                       "Cosine-weighted hemisphere rays per sample point")
       ->check(CLI::Range(1, 1 << 20))
       ->capture_default_str();
-  std::string backends;
-  for (const auto& name : rt::built_backends()) backends += (backends.empty() ? "" : ", ") + name;
-  command->add_option("--backend", options->backend, "Ray-tracing backend; built: " + backends)
-      ->capture_default_str();
+  add_backend_option(*command, options->backend);
   command->callback([options, &action] {
     action = [options] {
       const auto scene = scene::load_scene(options->scene_path);
