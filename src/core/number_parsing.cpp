@@ -1,5 +1,6 @@
 #include "core/number_parsing.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <system_error>
@@ -30,6 +31,19 @@ std::string_view trim_blanks(std::string_view text) {
   if (first == std::string_view::npos) return {};
   const auto last = text.find_last_not_of(kBlanks);
   return text.substr(first, last - first + 1);
+}
+
+std::vector<Word> split_at_blanks(std::string_view text) {
+  constexpr std::string_view kBlanks = " \t\r\n";
+  std::vector<Word> words;
+  std::size_t end = 0;
+  while (true) {
+    const std::size_t start = text.find_first_not_of(kBlanks, end);
+    if (start == std::string_view::npos) break;
+    end = std::min(text.find_first_of(kBlanks, start), text.size());
+    words.push_back({text.substr(start, end - start), start});
+  }
+  return words;
 }
 
 bool parses_as_double(std::string_view text) { return parse_whole<double>(text).has_value(); }

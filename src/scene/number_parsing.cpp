@@ -1,24 +1,8 @@
 #include "scene/number_parsing.h"
 
-#include <algorithm>
-#include <charconv>
-#include <cmath>
-#include <system_error>
+#include <string>
 
 namespace urbanray::scene {
-
-std::vector<Word> split_at_blanks(std::string_view text) {
-  constexpr std::string_view kBlanks = " \t\r\n";
-  std::vector<Word> words;
-  std::size_t end = 0;
-  while (true) {
-    const std::size_t start = text.find_first_not_of(kBlanks, end);
-    if (start == std::string_view::npos) break;
-    end = std::min(text.find_first_of(kBlanks, start), text.size());
-    words.push_back({text.substr(start, end - start), start});
-  }
-  return words;
-}
 
 std::string number_error(std::string_view text) {
   const std::string quoted = "'" + std::string(text) + "'";

@@ -1,5 +1,5 @@
-// Number lists and number error messages for scene and QUIC input. The numbers themselves are
-// parsed by core/number_parsing.h (whole strings, no locale).
+// Number error messages for scene and QUIC input. Words and numbers themselves are parsed by
+// core/number_parsing.h (whole strings, no locale).
 #pragma once
 
 #include "core/number_parsing.h"
@@ -16,14 +16,6 @@
 #include <vector>
 
 namespace urbanray::scene {
-
-// A word of a blank-separated list and its offset in the list's text.
-struct Word {
-  std::string_view text;
-  std::size_t offset = 0;
-};
-// The blank-separated words of `text`, in order.
-std::vector<Word> split_at_blanks(std::string_view text);
 
 // "expected a number, got 'abc'" or "expected a finite number, got 'inf'", for a text that
 // parse_finite_double rejected.

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "core/input_error.h"
+#include "core/number_parsing.h"
 
 namespace urbanray::sky::detail {
 std::string read_text_file(const std::filesystem::path& path, const std::string& what) {
@@ -86,15 +87,9 @@ std::vector<TextField> split_csv(std::string_view line, const FileLocation& wher
 }
 
 std::vector<TextWord> split_words(std::string_view line) {
-  constexpr std::string_view kBlanks = " \t\r";
   std::vector<TextWord> words;
-  std::size_t end = 0;
-  while (true) {
-    const std::size_t start = line.find_first_not_of(kBlanks, end);
-    if (start == std::string_view::npos) break;
-    end = line.find_first_of(kBlanks, start);
-    if (end == std::string_view::npos) end = line.size();
-    words.push_back({line.substr(start, end - start), static_cast<int>(start) + 1});
+  for (const Word& word : split_at_blanks(line)) {
+    words.push_back({word.text, static_cast<int>(word.offset) + 1});
   }
   return words;
 }
