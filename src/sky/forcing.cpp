@@ -59,14 +59,10 @@ ForcingStep from_record(const Site& site, const LocalDateTime& time, double step
 
   // Hourly radiation totals are centred on the middle of their hour (h - 0.5).
   if (step_min >= 60.0) {
-    LocalDateTime midnight = time;
-    midnight.hour = 0;
-    midnight.minute = 0;
-    midnight.second = 0.0;
     // The covering hour of an instant at exactly h:00 is hour h itself, (h-1, h]; for 00:00
     // that is hour 24 of the day before, centred on its 23:30.
     const double hour_end = std::ceil(hours_after_midnight(time) - 1e-9);
-    step.sun_time = local_midnight_plus(midnight, (hour_end - 0.5) * 3600.0);
+    step.sun_time = local_midnight_plus(time, (hour_end - 0.5) * 3600.0);
   } else {
     step.sun_time = time;
   }

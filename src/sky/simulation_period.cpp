@@ -25,11 +25,7 @@ LocalDateTime SimulationPeriod::step_time(std::size_t step) const {
   const double from_midnight_s =
       start.hour * 3600.0 + start.minute * 60.0 + start.second +
       static_cast<double>(step) * step_min * 60.0;
-  LocalDateTime midnight = start;
-  midnight.hour = 0;
-  midnight.minute = 0;
-  midnight.second = 0.0;
-  return local_midnight_plus(midnight, from_midnight_s);
+  return local_midnight_plus(start, from_midnight_s);
 }
 
 }  // namespace urbanray::sky
