@@ -2,7 +2,7 @@
 # and the per-surface energy balance.
 urbanray_module(energy
   SOURCES
-    construction.cpp tridiagonal.cpp conduction_solver.cpp convection.cpp
+    tridiagonal.cpp conduction_solver.cpp convection.cpp
     surface_energy_balance.cpp
-  PUBLIC_DEPS urbanray::core
+  PUBLIC_DEPS urbanray::core urbanray::materials
 )

@@ -27,9 +27,13 @@
 
 #include <vector>
 
-#include "energy/construction.h"
+#include "materials/construction.h"
 
 namespace urbanray::energy {
+
+// Constructions are material data (materials/construction.h); conduction works on them.
+using materials::Construction;
+using materials::Layer;
 
 // The side away from the exposed surface: a fixed temperature behind a film resistance.
 struct InnerBoundary {

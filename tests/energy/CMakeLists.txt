@@ -1,4 +1,4 @@
 urbanray_test(urbanray_energy_tests
-  SOURCES construction_test.cpp conduction_solver_test.cpp convection_test.cpp
+  SOURCES conduction_solver_test.cpp convection_test.cpp
           surface_energy_balance_test.cpp
   DEPS urbanray::energy)

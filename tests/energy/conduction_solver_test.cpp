@@ -10,6 +10,8 @@
 namespace urbanray::energy {
 namespace {
 
+using namespace urbanray::materials;  // constructions
+
 // A dense concrete-like slab: kappa = 1.4 / (2300 * 900) = 6.76e-7 m2/s, daily damping
 // depth d = sqrt(2 kappa / omega) = 0.1364 m; 1.2 m is 8.8 d, so the fixed bottom sees an
 // amplitude of exp(-8.8) = 1.5e-4 A: the slab is semi-infinite for the daily wave.

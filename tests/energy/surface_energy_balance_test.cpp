@@ -11,6 +11,8 @@
 namespace urbanray::energy {
 namespace {
 
+using namespace urbanray::materials;  // constructions
+
 // Independent root of eps sigma T^4 + h (T - T_air) - K - eps L = 0 by bisection on
 // [100 K, 500 K] (the left side is strictly increasing in T).
 double bisect_insulated_K(const SurfaceForcing& f) {

@@ -1,13 +1,12 @@
-#include "energy/construction.h"
+#include "materials/construction.h"
 
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
-#include "energy/conduction_solver.h"
 
-namespace urbanray::energy {
+namespace urbanray::materials {
 namespace {
 
 TEST(Construction, RejectsNonPhysicalLayers) {
@@ -25,10 +24,10 @@ TEST(Construction, RejectsNonPhysicalLayers) {
   EXPECT_THROW(validate(Construction{}, "empty"), InputError);
   Construction negative = concrete_roof();
   negative.layers[0].thickness_m = -0.01;
-  EXPECT_THROW(ConductionSolver(negative, 280.0, InnerBoundary::deep_soil(280.0)), InputError);
+  EXPECT_THROW(validate(negative, "roof"), InputError);
   EXPECT_NO_THROW(validate(asphalt_ground(), "ground"));
   EXPECT_NEAR(asphalt_ground().thickness_m(), 1.0, 1e-12);
 }
 
 }  // namespace
-}  // namespace urbanray::energy
+}  // namespace urbanray::materials

@@ -7,14 +7,14 @@
 #include <string_view>
 #include <vector>
 
-namespace urbanray::energy {
+namespace urbanray::materials {
 
 struct Layer {
   double thickness_m = 0.0;
   double conductivity_W_mK = 0.0;
   double density_kg_m3 = 0.0;
   double specific_heat_J_kgK = 0.0;
-  // Finite-volume cells in this layer; 0 picks them automatically (GridOptions).
+  // Finite-volume cells in this layer; 0 picks them automatically (energy::GridOptions).
   int nodes = 0;
 
   // Thermal diffusivity kappa = k / (rho c), m2/s.
@@ -56,4 +56,4 @@ Construction concrete_roof();
 // temperature is applied beneath it.
 Construction asphalt_ground();
 
-}  // namespace urbanray::energy
+}  // namespace urbanray::materials

@@ -1,11 +1,11 @@
-#include "energy/construction.h"
+#include "materials/construction.h"
 
 #include <cmath>
 #include <string>
 
 #include "core/input_error.h"
 
-namespace urbanray::energy {
+namespace urbanray::materials {
 
 double Layer::diffusivity_m2_s() const {
   return conductivity_W_mK / heat_capacity_J_m3K();
@@ -68,4 +68,4 @@ Construction asphalt_ground() {
   return Construction{{Layer{0.05, 0.70, 2100.0, 1000.0}, Layer{0.95, 1.5, 1500.0, 2000.0}}};
 }
 
-}  // namespace urbanray::energy
+}  // namespace urbanray::materials
