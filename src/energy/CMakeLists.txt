@@ -3,6 +3,7 @@
 urbanray_module(energy
   SOURCES
     tridiagonal.cpp conduction_solver.cpp convection.cpp
-    surface_energy_balance.cpp
-  PUBLIC_DEPS urbanray::core urbanray::materials
+    surface_energy_balance.cpp energy_balance_model.cpp
+  PUBLIC_DEPS urbanray::core urbanray::materials urbanray::mesh urbanray::simulation
+  PRIVATE_DEPS TBB::tbb
 )

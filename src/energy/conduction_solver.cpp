@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <string>
 
@@ -221,6 +222,14 @@ double ConductionSolver::temperature_at_depth_K(double depth_m) const {
   const double face_K = temperature_K_[n - 1] - inner_flux_W_m2 * last_half_resistance_m2K_W_;
   const double f = std::min(1.0, (depth_m - centres_m_[n - 1]) / half_m);
   return temperature_K_[n - 1] + f * (face_K - temperature_K_[n - 1]);
+}
+
+std::size_t ConductionSolver::memory_bytes() const {
+  std::size_t bytes = sizeof(*this);
+  const std::initializer_list<const std::vector<double>*> arrays = {&dx_m_, &centres_m_, &capacity_J_m2K_, &conductance_W_m2K_, &temperature_K_, &lower_,
+        &diagonal_, &upper_, &rhs_, &scratch_};
+  for (const std::vector<double>* array : arrays) bytes += array->capacity() * sizeof(double);
+  return bytes;
 }
 
 }  // namespace urbanray::energy

@@ -94,6 +94,8 @@ class ConductionSolver {
   double inner_flux_W_m2() const { return inner_flux_W_m2_; }
   // Heat stored since construction: sum rho c dx (T - T_initial), J/m2.
   double stored_energy_J_m2() const;
+  // Heap and object bytes this solver holds (for memory reports).
+  std::size_t memory_bytes() const;
 
   // Temperature at a depth below the surface, linear between the surface node, the cell
   // centres and the inner face.

@@ -12,12 +12,11 @@
 // above). The step is then committed with the converged surface temperature.
 #pragma once
 
+#include "core/physical_constants.h"
 #include "energy/conduction_solver.h"
 
 namespace urbanray::energy {
 
-// Stefan-Boltzmann constant, CODATA 2018 (exact given the SI defining constants).
-inline constexpr double kStefanBoltzmann_W_m2_K4 = 5.670374419e-8;
 
 struct SurfaceForcing {
   double absorbed_shortwave_W_m2 = 0.0;

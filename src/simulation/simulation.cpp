@@ -10,16 +10,18 @@ void Model::finish(Simulation&) {}
 
 Simulation::Simulation(const mesh::Mesh& mesh, std::size_t element_count,
                        const rt::RayTracer& tracer, std::vector<sky::ForcingStep> forcing,
-                       double step_s)
+                       double step_s, std::size_t spin_up_steps)
     : mesh_(mesh),
       tracer_(tracer),
       forcing_(std::move(forcing)),
       step_s_(step_s),
+      spin_up_steps_(spin_up_steps),
       state_(element_count) {
   UR_CHECK(step_s > 0.0, "a positive step");
+  UR_CHECK(spin_up_steps <= forcing_.size(), "spin-up steps are steps of the forcing");
 }
 
-void Simulation::run() {
+void Simulation::run(const std::function<void(std::size_t, std::size_t)>& progress) {
   seconds_.assign(models_.size(), 0.0);
   using Clock = std::chrono::steady_clock;
   // Each phase through every model in order, timing each model's share.
@@ -33,8 +35,9 @@ void Simulation::run() {
   for_each_model([&](Model& model) { model.setup(*this); });
   for_each_model([&](Model& model) { model.initialise(*this); });
   for (std::size_t i = 0; i < forcing_.size(); ++i) {
-    const StepContext step{i, forcing_.size(), step_s_, &forcing_[i]};
+    const StepContext step{i, forcing_.size(), step_s_, &forcing_[i], i < spin_up_steps_};
     for_each_model([&](Model& model) { model.step(*this, step); });
+    if (progress) progress(i + 1, forcing_.size());
   }
   for_each_model([&](Model& model) { model.finish(*this); });
 }

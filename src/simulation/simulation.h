@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,8 +21,10 @@ class Simulation {
  public:
   // The mesh and ray tracer must outlive the simulation. element_count: the physics arrays'
   // length (patches x materials; one per patch with material detail off).
+  // The first spin_up_steps of `forcing` are spin-up (StepContext::spin_up).
   Simulation(const mesh::Mesh& mesh, std::size_t element_count, const rt::RayTracer& tracer,
-             std::vector<sky::ForcingStep> forcing, double step_s);
+             std::vector<sky::ForcingStep> forcing, double step_s,
+             std::size_t spin_up_steps = 0);
 
   // Joins a model at the end of the pipeline and returns it, so that later models can be
   // given its field handles.
@@ -33,11 +36,14 @@ class Simulation {
   }
 
   // setup and initialise every model, run every step through every model in order, finish.
-  void run();
+  // `progress`, when given, is called after each step with (steps done, steps in all).
+  void run(const std::function<void(std::size_t, std::size_t)>& progress = {});
 
   const mesh::Mesh& mesh() const { return mesh_; }
   const rt::RayTracer& ray_tracer() const { return tracer_; }
   const std::vector<sky::ForcingStep>& forcing() const { return forcing_; }
+  std::size_t spin_up_steps() const { return spin_up_steps_; }
+  double step_s() const { return step_s_; }
   FieldState& state() { return state_; }
   const FieldState& state() const { return state_; }
 
@@ -53,6 +59,7 @@ class Simulation {
   const rt::RayTracer& tracer_;
   std::vector<sky::ForcingStep> forcing_;
   double step_s_;
+  std::size_t spin_up_steps_;
   FieldState state_;
   std::vector<std::unique_ptr<Model>> models_;
   std::vector<double> seconds_;

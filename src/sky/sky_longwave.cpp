@@ -5,12 +5,6 @@
 #include "core/check.h"
 
 namespace urbanray::sky {
-namespace {
-double black_body_W_m2(double temperature_K) {
-  const double t2 = temperature_K * temperature_K;
-  return kStefanBoltzmann_W_m2_K4 * t2 * t2;
-}
-}  // namespace
 
 double energyplus_sky_emissivity(double dew_point_K, double opaque_sky_cover_tenths) {
   UR_CHECK(dew_point_K > 0.0 && std::isfinite(dew_point_K), "dew point is a positive kelvin");
@@ -26,7 +20,7 @@ double energyplus_sky_longwave_W_m2(double air_temperature_K, double dew_point_K
                                     double opaque_sky_cover_tenths) {
   UR_CHECK(air_temperature_K > 0.0, "air temperature is a positive kelvin");
   return energyplus_sky_emissivity(dew_point_K, opaque_sky_cover_tenths) *
-         black_body_W_m2(air_temperature_K);
+         black_body_exitance_W_m2(air_temperature_K);
 }
 
 double saturation_vapour_pressure_hPa(double temperature_C) {
@@ -61,7 +55,7 @@ double brutsaert_sky_longwave_W_m2(double air_temperature_K, double vapour_press
                                    double cloud_fraction) {
   const double eps = cloudy_sky_emissivity(
       brutsaert_clear_sky_emissivity(vapour_pressure_hPa, air_temperature_K), cloud_fraction);
-  return eps * black_body_W_m2(air_temperature_K);
+  return eps * black_body_exitance_W_m2(air_temperature_K);
 }
 
 }  // namespace urbanray::sky

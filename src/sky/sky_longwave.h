@@ -3,10 +3,9 @@
 // the Crawford & Duchon cloud correction; plus the humidity helpers they need.
 #pragma once
 
-namespace urbanray::sky {
+#include "core/physical_constants.h"
 
-// Stefan-Boltzmann constant, CODATA 2018 (exact given the SI defining constants).
-inline constexpr double kStefanBoltzmann_W_m2_K4 = 5.670374419e-8;
+namespace urbanray::sky {
 
 // Sky emissivity of the EnergyPlus Engineering Reference ("Sky Radiation Modeling"), the
 // Clark & Allen (1978) clear-sky emissivity with Walton's (1983) cloud factor:

@@ -9,5 +9,7 @@ urbanray_module(viewfactor
     element_factors.cpp
     sunlit_fraction.cpp
     view_factors.cpp
-  PUBLIC_DEPS urbanray::core urbanray::mesh urbanray::rt urbanray::sky
+    point_view.cpp
+    view_factor_model.cpp
+  PUBLIC_DEPS urbanray::core urbanray::mesh urbanray::rt urbanray::sky urbanray::simulation
 )

@@ -1,6 +1,4 @@
 // End-to-end tests of the urbanray command line: each runs the built executable.
-#include <sys/wait.h>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -12,34 +10,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "cli_runner.h"
+
 namespace {
 
-namespace fs = std::filesystem;
-
-struct Result {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
-
-Result run_urbanray(const std::string& arguments) {
-  const std::string command = std::string(URBANRAY_EXECUTABLE) + " " + arguments + " 2>&1";
-  Result result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  size_t read = 0;
-  while ((read = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), read);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-std::string read_file(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using namespace urbanray::cli_test;
 
 // A scene whose areas are known exactly: two buildings, a free plate, a 100 m x 80 m ground.
 constexpr const char* kSceneXml = R"(<scene version="1" name="cli-test">
@@ -146,19 +121,16 @@ TEST_F(Cli, BadSceneExitsWithTwoNamesTheLocationAndWritesNothing) {
   EXPECT_NE(missing.output.find("missing.xml"), std::string::npos) << missing.output;
 }
 
-TEST_F(Cli, RunWritesItsResultsFolder) {
-  const auto out = dir_ / "results";
-  const auto result = run_urbanray("run " + scene_.string() + " --out " + out.string());
-  ASSERT_EQ(result.exit_code, 0) << result.output;
-  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
-  EXPECT_EQ(summary.at("buildings").get<int>(), 2);
-  EXPECT_NE(read_file(out / "patches.csv").find("patch_id,building_id,surface"), std::string::npos);
-}
-
 TEST_F(Cli, RunWithUnbuiltBackendListsTheBuiltOnesAndCreatesNoFolder) {
   const auto out = dir_ / "results";
+  const auto scene = dir_ / "timed.xml";
+  std::string xml = kSceneXml;
+  xml.replace(xml.find("  <ground"), 0,
+              "  <time start=\"2021-07-30T00:00\" end=\"2021-07-30T23:00\"/>\n"
+              "  <weather clear_sky=\"true\"/>\n");
+  std::ofstream(scene) << xml;
   const auto result =
-      run_urbanray("run " + scene_.string() + " --out " + out.string() + " --backend optix");
+      run_urbanray("run " + scene.string() + " --out " + out.string() + " --backend optix");
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.output.find("optix"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("brute_force"), std::string::npos) << result.output;

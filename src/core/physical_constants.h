@@ -1,0 +1,14 @@
+// Physical constants and the black-body exitance, shared by the radiation and energy models.
+#pragma once
+
+namespace urbanray {
+
+// Stefan-Boltzmann constant, CODATA 2018 (exact given the SI defining constants).
+inline constexpr double kStefanBoltzmann_W_m2_K4 = 5.670374419e-8;
+
+inline double black_body_exitance_W_m2(double temperature_K) {
+  const double t2 = temperature_K * temperature_K;
+  return kStefanBoltzmann_W_m2_K4 * t2 * t2;
+}
+
+}  // namespace urbanray

@@ -1,0 +1,30 @@
+#include "output/element_field_view.h"
+
+#include "core/check.h"
+
+namespace urbanray::output {
+namespace {
+
+bool is_label_character(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
+}
+
+void append_safe(std::string& label, std::string_view text) {
+  for (const char c : text) label += is_label_character(c) ? c : '_';
+}
+
+}  // namespace
+
+std::string field_column_name(std::string_view name, std::string_view unit) {
+  UR_CHECK(!name.empty(), "a field has a name");
+  std::string label;
+  label.reserve(name.size() + 1 + unit.size());
+  append_safe(label, name);
+  if (!unit.empty() && unit != "1") {
+    label += '_';
+    append_safe(label, unit);
+  }
+  return label;
+}
+
+}  // namespace urbanray::output

@@ -1,0 +1,105 @@
+#include "radiation/sensor_model.h"
+
+#include <algorithm>
+#include <numbers>
+
+#include "core/check.h"
+#include "viewfactor/view_factors.h"
+
+namespace urbanray::radiation {
+
+SensorModel::SensorModel(std::vector<SensorPoint> sensors,
+                         const viewfactor::ViewFactorModel& view_factors,
+                         const ShortwaveModel& shortwave, const LongwaveModel& longwave,
+                         SensorSettings settings)
+    : sensors_(std::move(sensors)),
+      view_factors_(view_factors),
+      shortwave_(shortwave),
+      longwave_(longwave),
+      settings_(settings) {}
+
+void SensorModel::setup(simulation::Simulation& simulation) {
+  std::vector<viewfactor::OrientedPoint> planes;
+  for (const SensorPoint& sensor : sensors_) {
+    first_view_.push_back(planes.size());
+    if (sensor.six_directional) {
+      for (const Vec3& facing : kSixDirections) planes.push_back({sensor.position_m, facing});
+    } else {
+      planes.push_back({sensor.position_m, normalize(sensor.normal)});
+    }
+  }
+  views_ = viewfactor::compute_point_views(view_factors_.elements(), simulation.ray_tracer(),
+                                           planes, settings_.rays, settings_.below_horizon_miss,
+                                           settings_.seed);
+  rays_traced_ += planes.size() * static_cast<std::uint64_t>(settings_.rays);
+}
+
+SensorModel::Received SensorModel::received(const viewfactor::PointView& view, const Vec3& normal,
+                                            bool sun_visible,
+                                            std::span<const double> outgoing_shortwave,
+                                            std::span<const double> outgoing_longwave) const {
+  const ShortwaveSky& sw = shortwave_.sky();
+  const LongwaveSky& lw = longwave_.sky();
+  Received in;
+  double binned = 0.0;
+  double weighted_radiance = 0.0;
+  for (std::size_t k = 0; k < view.sky_patch_weights.size(); ++k) {
+    binned += view.sky_patch_weights[k];
+    weighted_radiance += view.sky_patch_weights[k] * sw.patch_radiance_W_m2_sr[k];
+  }
+  in.shortwave_W_m2 = std::numbers::pi * weighted_radiance +
+                      std::max(0.0, view.sky_view_factor - binned) * sw.dhi_W_m2 +
+                      view.beyond_domain_fraction * sw.beyond_domain_radiosity_W_m2;
+  if (sun_visible) in.shortwave_W_m2 += sw.dni_W_m2 * std::max(0.0, dot(normal, sw.sun_direction));
+  in.longwave_W_m2 = view.sky_view_factor * lw.sky_longwave_W_m2 +
+                     view.beyond_domain_fraction * lw.beyond_domain_exitance_W_m2;
+  for (std::size_t k = 0; k < view.to_element.size(); ++k) {
+    in.shortwave_W_m2 += view.factor[k] * outgoing_shortwave[view.to_element[k]];
+    in.longwave_W_m2 += view.factor[k] * outgoing_longwave[view.to_element[k]];
+  }
+  return in;
+}
+
+void SensorModel::step(simulation::Simulation& simulation, const simulation::StepContext& step) {
+  if (step.spin_up || sensors_.empty()) return;
+  const simulation::FieldState& state = simulation.state();
+  const std::span<const double> outgoing_shortwave = state.values(shortwave_.outgoing);
+  const std::span<const double> outgoing_longwave = state.values(longwave_.outgoing);
+
+  // One shadow ray per sensor toward the sun.
+  std::vector<std::uint8_t> blocked(sensors_.size(), 1);
+  if (viewfactor::sun_is_up(*step.forcing)) {
+    const Vec3 sun = viewfactor::sun_direction_of(*step.forcing);
+    std::vector<rt::Ray> rays(sensors_.size());
+    for (std::size_t s = 0; s < sensors_.size(); ++s) {
+      rays[s].origin = to_float(sensors_[s].position_m);
+      rays[s].direction = to_float(sun);
+    }
+    simulation.ray_tracer().occluded(rays, blocked, rt::Coherence::incoherent);
+    rays_traced_ += rays.size();
+  }
+
+  for (std::size_t s = 0; s < sensors_.size(); ++s) {
+    SensorReading reading;
+    reading.step = step.index;
+    reading.sensor = static_cast<std::uint32_t>(s);
+    const bool sun_visible = blocked[s] == 0;
+    const std::size_t first = first_view_[s];
+    if (sensors_[s].six_directional) {
+      for (std::size_t d = 0; d < kSixDirections.size(); ++d) {
+        const Received in = received(views_[first + d], kSixDirections[d], sun_visible,
+                                     outgoing_shortwave, outgoing_longwave);
+        reading.shortwave_W_m2[d] = in.shortwave_W_m2;
+        reading.longwave_W_m2[d] = in.longwave_W_m2;
+      }
+    } else {
+      const Received in = received(views_[first], normalize(sensors_[s].normal), sun_visible,
+                                   outgoing_shortwave, outgoing_longwave);
+      reading.plane_shortwave_W_m2 = in.shortwave_W_m2;
+      reading.plane_longwave_W_m2 = in.longwave_W_m2;
+    }
+    readings_.push_back(reading);
+  }
+}
+
+}  // namespace urbanray::radiation

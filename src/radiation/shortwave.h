@@ -1,0 +1,62 @@
+// Shortwave radiation on every element for one sun and sky state:
+//   direct   E_dir,i = DNI * max(0, n_i . s) * sunlit_i   (sunlit_i: the share of the element's
+//            sample points that see the sun, viewfactor/sunlit_fraction.h)
+//   diffuse  E_dif,i = pi * sum_k w_ik L_k                (sky_patch_radiance.h)
+//            plus DHI times the share of the sky view not binned (rays below the horizon
+//            counted as sky, which the Tregenza sky does not cover)
+//   reflected E_ref,i = sum_j F_ij B_j + beyond_i B_g   (multiple reflections, exchange_solver.h)
+// with radiosity B_j = albedo_j (E_dir,j + E_dif,j + E_ref,j). The ground beyond the domain is
+// an open, level field of the scene's ground material: B_g = albedo_g * GHI.
+// Absorbed: (1 - albedo_i) times the total incident. Reflection is diffuse; specular glass
+// comes with the material layouts.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "core/vec.h"
+#include "radiation/element_surfaces.h"
+#include "radiation/exchange_solver.h"
+#include "viewfactor/element_factors.h"
+#include "viewfactor/sky_view.h"
+
+namespace urbanray::radiation {
+
+struct ShortwaveSky {
+  Vec3 sun_direction{0, 0, 1};  // unit, toward the sun
+  double dni_W_m2 = 0.0;
+  double dhi_W_m2 = 0.0;
+  std::vector<double> patch_radiance_W_m2_sr;  // L_k of the 145 Tregenza patches
+  double beyond_domain_radiosity_W_m2 = 0.0;   // B_g
+};
+
+// Per element outputs, W/m2 of element area; every span has one value per element.
+struct ShortwaveFields {
+  std::span<double> direct_W_m2;
+  std::span<double> diffuse_W_m2;
+  std::span<double> reflected_W_m2;
+  std::span<double> absorbed_W_m2;
+  std::span<double> outgoing_W_m2;  // B, what the element reflects
+};
+
+class ShortwaveSolver {
+ public:
+  // The references must outlive the solver.
+  ShortwaveSolver(const ElementSurfaces& surfaces, const viewfactor::SkyView& sky_view,
+                  const viewfactor::ElementFactors& factors, ExchangeSettings settings = {});
+
+  // sunlit_fraction: one value per element. The fields are overwritten.
+  ExchangeResult solve(const ShortwaveSky& sky, std::span<const double> sunlit_fraction,
+                       const ShortwaveFields& fields);
+
+ private:
+  const ElementSurfaces& surfaces_;
+  const viewfactor::SkyView& sky_view_;
+  const viewfactor::ElementFactors& factors_;
+  ExchangeSettings settings_;
+  std::vector<double> external_W_m2_;
+  std::vector<double> incoming_W_m2_;
+  std::vector<double> zero_emission_;
+};
+
+}  // namespace urbanray::radiation

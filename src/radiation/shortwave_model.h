@@ -1,0 +1,67 @@
+// The shortwave model: direct, diffuse (isotropic or Perez sky through the Tregenza bins)
+// and reflected shortwave on every element each step (shortwave.h), after the view factors.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "materials/material_catalog.h"
+#include "radiation/element_surfaces.h"
+#include "radiation/shortwave.h"
+#include "simulation/model.h"
+#include "simulation/simulation.h"
+#include "sky/perez_sky.h"
+#include "viewfactor/view_factor_model.h"
+
+namespace urbanray::radiation {
+
+enum class DiffuseSkyModel : std::uint8_t { isotropic, perez };
+
+struct ShortwaveSettings {
+  DiffuseSkyModel sky = DiffuseSkyModel::perez;
+  ExchangeSettings exchange;
+  // The material of the open ground beyond the domain (the scene's ground material).
+  materials::MaterialId beyond_domain_ground;
+};
+
+class ShortwaveModel final : public simulation::Model {
+ public:
+  // The view-factor model must run before this one; it and `surfaces` (of its elements)
+  // must outlive the model.
+  ShortwaveModel(const viewfactor::ViewFactorModel& view_factors, const ElementSurfaces& surfaces,
+                 ShortwaveSettings settings);
+
+  std::string_view name() const override { return "shortwave"; }
+  void setup(simulation::Simulation& simulation) override;
+  void step(simulation::Simulation& simulation, const simulation::StepContext& step) override;
+
+  // This step's sun and sky (for sensors).
+  const ShortwaveSky& sky() const { return sky_; }
+  int max_iterations() const { return max_iterations_; }
+  // Steps whose reflections stopped at the iteration cap before reaching the tolerance.
+  int unconverged_steps() const { return unconverged_steps_; }
+  const ShortwaveSettings& settings() const { return settings_; }
+
+  // Incident shortwave, W/m2 of element area: from the sun, from the sky, from surfaces.
+  simulation::Field<double> direct;
+  simulation::Field<double> diffuse;
+  simulation::Field<double> reflected;
+  simulation::Field<double> absorbed;
+  simulation::Field<double> outgoing;  // reflected away (radiosity)
+
+ private:
+  const viewfactor::ViewFactorModel& view_factors_;
+  ShortwaveSettings settings_;
+  const ElementSurfaces& surfaces_;
+  std::optional<ShortwaveSolver> solver_;
+  std::vector<sky::SkyPatch> patches_;
+  ShortwaveSky sky_;
+  int max_iterations_ = 0;
+  int unconverged_steps_ = 0;
+};
+
+// The sky of one step: the sun and the Tregenza patch radiances (zero at night).
+ShortwaveSky shortwave_sky(const sky::ForcingStep& forcing, DiffuseSkyModel model,
+                           const std::vector<sky::SkyPatch>& patches, double ground_albedo);
+
+}  // namespace urbanray::radiation

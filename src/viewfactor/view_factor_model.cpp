@@ -1,0 +1,52 @@
+#include "viewfactor/view_factor_model.h"
+
+#include <algorithm>
+#include <array>
+
+#include "core/check.h"
+#include "sky/perez_sky.h"
+#include "viewfactor/sunlit_fraction.h"
+
+namespace urbanray::viewfactor {
+
+Vec3 sun_direction_of(const sky::ForcingStep& forcing) {
+  return sky::direction_from_angles(forcing.sun_zenith_deg, forcing.sun_azimuth_deg);
+}
+
+bool sun_is_up(const sky::ForcingStep& forcing) { return forcing.sun_zenith_deg < 90.0; }
+
+ViewFactorModel::ViewFactorModel(const mesh::ElementTable& elements, ViewFactorSettings settings,
+                                 std::uint64_t seed)
+    : elements_(elements), settings_(settings), seed_(seed) {}
+
+void ViewFactorModel::setup(simulation::Simulation& simulation) {
+  UR_CHECK(simulation.state().element_count() == elements_.elements.size(),
+           "the simulation's elements are the model's");
+  view_factors_ =
+      compute_view_factors(simulation.mesh(), elements_, simulation.ray_tracer(), settings_, seed_);
+  sunlit_fraction = simulation.state().add<double>("sunlit_fraction", "1", 0.0);
+}
+
+const ViewFactors& ViewFactorModel::view_factors() const {
+  UR_CHECK(view_factors_.has_value(), "view factors are computed at setup");
+  return *view_factors_;
+}
+
+void ViewFactorModel::step(simulation::Simulation& simulation,
+                           const simulation::StepContext& step) {
+  const std::span<double> lit = simulation.state().values(sunlit_fraction);
+  if (!sun_is_up(*step.forcing)) {
+    std::fill(lit.begin(), lit.end(), 0.0);
+    return;
+  }
+  const std::array<Vec3, 1> sun{sun_direction_of(*step.forcing)};
+  const SunlitFractions fractions =
+      sunlit_fractions(view_factors_->samples, elements_, simulation.ray_tracer(), sun);
+  std::copy(fractions.fraction.begin(), fractions.fraction.end(), lit.begin());
+  // sunlit_fractions traces a ray from every point whose surface faces the sun.
+  for (const SamplePoint& point : view_factors_->samples.points) {
+    if (dot(point.normal, sun[0]) > 0.0) ++shadow_rays_traced_;
+  }
+}
+
+}  // namespace urbanray::viewfactor

@@ -1,0 +1,195 @@
+// End-to-end tests of `urbanray run` on the bundled Gothenburg street canyon: the files it
+// writes, their formats, and physical truths the results must show.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <pugixml.hpp>
+
+#include "cli_runner.h"
+
+namespace {
+
+using namespace urbanray::cli_test;
+
+const std::string kCanyon = URBANRAY_EXAMPLES_DIR "/gothenburg-canyon/scene.xml";
+const std::string kGothenburgEpw =
+    URBANRAY_SHARED_DATA_DIR "/weather/SWE_VG_Gothenburg-Landvetter.AP.025260_TMYx.2007-2021.epw";
+// Fewer rays than the defaults keep the suite fast (also under the sanitizers); the checks
+// below hold with margins far above the Monte Carlo error of these counts.
+const std::string kQuick = " --sample-grid 2 --rays-per-point 32 --sensor-rays 1024";
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.emplace_back();
+  return fields;
+}
+
+// sensors.csv as (sensor, time) -> fields.
+std::map<std::pair<std::string, std::string>, std::vector<std::string>> sensor_rows(
+    const fs::path& path) {
+  std::map<std::pair<std::string, std::string>, std::vector<std::string>> rows;
+  const auto lines = lines_of(read_file(path));
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    auto fields = split(lines[i]);
+    rows[{fields[1], fields[0]}] = fields;
+  }
+  return rows;
+}
+
+class Run : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("urbanray_run_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+// Columns of sensors.csv (after time, sensor): K down, up, n, e, s, w, then L, then planes.
+constexpr int kKdown = 2, kKup = 3, kLdown = 8, kPlaneK = 14, kPlaneL = 15;
+
+TEST_F(Run, GothenburgCanyonWritesEveryOutput) {
+  const auto out = dir_ / "canyon";
+  const auto result = run_urbanray("run " + kCanyon + " --out " + out.string() + kQuick);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+
+  // summary.json: counts, rays, time per model, and energy closure to 0.01 W/m2.
+  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  const int elements = summary.at("counts").at("elements").get<int>();
+  EXPECT_EQ(summary.at("counts").at("steps").get<int>(), 144);  // 3 days of 30 min
+  EXPECT_EQ(summary.at("counts").at("spin_up_steps").get<int>(), 48);
+  EXPECT_EQ(summary.at("counts").at("sensors").get<int>(), 4);
+  EXPECT_LT(summary.at("max_energy_residual_W_m2").get<double>(), 0.01);
+  EXPECT_GT(summary.at("rays_traced").at("total").get<double>(), 0.0);
+  for (const char* model : {"view_factors", "shortwave", "longwave", "energy_balance", "sensors"}) {
+    EXPECT_TRUE(summary.at("time_s").at("models").contains(model)) << model;
+  }
+  EXPECT_EQ(summary.at("radiation").at("shortwave_unconverged_steps").get<int>(), 0);
+  EXPECT_EQ(summary.at("radiation").at("longwave_unconverged_steps").get<int>(), 0);
+
+  // patches.csv carries the sky view factor and its error.
+  const auto patches = lines_of(read_file(out / "patches.csv"));
+  EXPECT_NE(patches.at(0).find("sky_view_factor,sky_view_factor_stderr"), std::string::npos);
+
+  // sensors.csv: exact header, one row per sensor and step, in local ISO time.
+  const auto sensors = lines_of(read_file(out / "sensors.csv"));
+  EXPECT_EQ(sensors.at(0),
+            "time,sensor,Kdown_W_m2,Kup_W_m2,Kn_W_m2,Ke_W_m2,Ks_W_m2,Kw_W_m2,Ldown_W_m2,"
+            "Lup_W_m2,Ln_W_m2,Le_W_m2,Ls_W_m2,Lw_W_m2,shortwave_W_m2,longwave_W_m2");
+  ASSERT_EQ(sensors.size(), 1u + 144u * 4u);
+  EXPECT_EQ(split(sensors[1]).at(0), "2003-07-30T00:00:00+01:00");
+  EXPECT_EQ(split(sensors.back()).at(0), "2003-08-01T23:30:00+01:00");
+
+  // elements.csv: one row per element and step.
+  const auto series = lines_of(read_file(out / "elements.csv"));
+  EXPECT_EQ(series.at(0),
+            "time,element,patch,surface_kind,surface_temperature_K,absorbed_shortwave_W_m2,"
+            "incoming_longwave_W_m2,sensible_heat_W_m2,sunlit_fraction");
+  EXPECT_EQ(series.size(), 1u + 144u * static_cast<std::size_t>(elements));
+
+  // ParaView: a collection of 144 steps, each file present.
+  pugi::xml_document pvd;
+  ASSERT_TRUE(pvd.load_file((out / "paraview" / "run.pvd").c_str()));
+  std::size_t datasets = 0;
+  for (const auto& dataset : pvd.child("VTKFile").child("Collection").children("DataSet")) {
+    EXPECT_TRUE(fs::exists(out / "paraview" / dataset.attribute("file").value()));
+    ++datasets;
+  }
+  EXPECT_EQ(datasets, 144u);
+}
+
+TEST_F(Run, GothenburgCanyonShowsTheSunAndTheNight) {
+  const auto out = dir_ / "canyon";
+  const auto result = run_urbanray("run " + kCanyon + " --out " + out.string() + kQuick);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto rows = sensor_rows(out / "sensors.csv");
+  const auto value = [&](const std::string& sensor, const std::string& time, int column) {
+    return std::stod(rows.at({sensor, "2003-07-31T" + time + ":00+01:00"}).at(column));
+  };
+  // At night no shortwave anywhere; longwave near the black-body flux of summer nights.
+  for (const char* sensor : {"west_wall", "east_wall", "floor"}) {
+    EXPECT_LT(std::abs(value(sensor, "01:00", kPlaneK)), 1e-9) << sensor;
+    EXPECT_GT(value(sensor, "01:00", kPlaneL), 300.0) << sensor;
+    EXPECT_LT(value(sensor, "01:00", kPlaneL), 450.0) << sensor;
+  }
+  // The canyon runs north-south: the west wall faces east and gets its sun in the morning,
+  // the east wall in the afternoon. At mid-height (10.5 m) a wall is sunlit only once the sun
+  // clears the opposite 21 m block 10 m away (elevation above 46 degrees), so each wall
+  // sensor's brightest step is before noon on the west wall and after noon on the east wall.
+  const auto brightest = [&](const std::string& sensor) {
+    std::string best_time;
+    double best = -1.0;
+    for (const auto& [key, fields] : rows) {
+      if (key.first != sensor || key.second.rfind("2003-07-31T", 0) != 0) continue;
+      if (std::stod(fields.at(kPlaneK)) > best) {
+        best = std::stod(fields.at(kPlaneK));
+        best_time = key.second.substr(11, 5);
+      }
+    }
+    return best_time;
+  };
+  EXPECT_LT(brightest("west_wall"), "12:00");
+  EXPECT_GT(brightest("east_wall"), "12:00");
+  // Near noon the station sees more light from above than reflected from below (the asphalt
+  // reflects 12 %), and more from the sky's longwave than the night's.
+  EXPECT_GT(value("station", "12:00", kKdown), 4.0 * value("station", "12:00", kKup));
+  EXPECT_GT(value("station", "12:00", kKdown), 300.0);
+  EXPECT_GT(value("station", "12:00", kLdown), value("station", "01:00", kLdown));
+}
+
+TEST_F(Run, GothenburgCanyonWithTheGothenburgEpw) {
+  ASSERT_TRUE(fs::exists(kGothenburgEpw)) << "the Gothenburg EPW is missing: " << kGothenburgEpw;
+  const auto out = dir_ / "canyon-epw";
+  const auto result = run_urbanray("run " + kCanyon + " --out " + out.string() + kQuick +
+                                   " --epw " + kGothenburgEpw);
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_LT(summary.at("max_energy_residual_W_m2").get<double>(), 0.01);
+  EXPECT_EQ(summary.at("counts").at("steps").get<int>(), 144);
+  // The station's light from above follows the file's global irradiance: zero at night, and
+  // never above what the open sky gives plus what the sunlit walls could reflect.
+  const auto rows = sensor_rows(out / "sensors.csv");
+  const auto& night = rows.at({"station", "2003-07-31T01:00:00+01:00"});
+  EXPECT_LT(std::abs(std::stod(night.at(kKdown))), 1e-9);
+  double day_sum = 0.0;
+  for (const auto& [key, fields] : rows) {
+    if (key.first == "station") day_sum += std::stod(fields.at(kKdown));
+  }
+  EXPECT_GT(day_sum, 0.0);
+}
+
+TEST_F(Run, RefusesASceneWithoutTimeAndWritesNothing) {
+  const auto scene = dir_ / "untimed.xml";
+  std::ofstream(scene) << "<scene version=\"1\" name=\"untimed\">\n"
+                          "  <ground material=\"asphalt\" x0_m=\"0\" y0_m=\"0\" x1_m=\"10\" y1_m=\"10\"/>\n"
+                          "</scene>\n";
+  const auto out = dir_ / "results";
+  const auto result = run_urbanray("run " + scene.string() + " --out " + out.string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find("<time start=... end=... step_min=...>"), std::string::npos)
+      << result.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
