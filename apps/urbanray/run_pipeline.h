@@ -19,6 +19,7 @@
 #include "radiation/sensor_model.h"
 #include "radiation/shortwave_model.h"
 #include "rt/ray_tracer.h"
+#include "rt/ray_tracer_factory.h"
 #include "scene/scene.h"
 #include "simulation/simulation.h"
 #include "sky/weather_source.h"
@@ -27,7 +28,7 @@
 namespace urbanray::cli {
 
 struct RunOptions {
-  std::string backend;  // empty: the default backend
+  std::string backend = std::string(rt::default_backend());
   viewfactor::ViewFactorSettings view_factors;
   int sensor_rays = 4096;
   radiation::DiffuseSkyModel sky = radiation::DiffuseSkyModel::perez;
