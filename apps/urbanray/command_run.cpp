@@ -5,6 +5,7 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "apps/urbanray/backend_option.h"
@@ -18,14 +19,16 @@
 namespace urbanray::cli {
 
 void add_run_command(CLI::App& app, CommandAction& action) {
+  // Every physics option is optional here: when given it overrides the scene's <physics>.
   struct Options {
     std::string scene_path;
     std::string output_directory;
     std::string epw_path;
     std::string umep_path;
-    std::string sky = "perez";
-    std::optional<double> deep_soil_temperature_C;
-    RunOptions run;
+    std::string backend;
+    std::optional<int> sample_grid_n, rays_per_point, sensor_rays, spin_up_days;
+    std::optional<std::string> sky, below_horizon;
+    std::optional<double> indoor_temperature_C, deep_soil_temperature_C;
   };
   auto options = std::make_shared<Options>();
   auto* command = app.add_subcommand("run", "Run a scene over its <time> and write the results");
@@ -36,50 +39,69 @@ void add_run_command(CLI::App& app, CommandAction& action) {
   command->add_option("--umep", options->umep_path,
                       "Weather from this UMEP met file instead of the scene's <weather>")
       ->excludes(epw);
-  command->add_option("--sample-grid", options->run.view_factors.sample_grid_n,
-                      "Sample points per patch: an N x N stratified grid")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
-  command->add_option("--rays-per-point", options->run.view_factors.rays_per_point,
-                      "Cosine-weighted hemisphere rays per sample point")
-      ->check(CLI::Range(1, 1 << 20))
-      ->capture_default_str();
-  command->add_option("--sensor-rays", options->run.sensor_rays,
-                      "Cosine-weighted rays per sensor plane")
-      ->check(CLI::Range(1, 1 << 24))
-      ->capture_default_str();
-  command->add_option("--sky", options->sky, "Diffuse sky radiance: perez or isotropic")
-      ->check(CLI::IsMember({"perez", "isotropic"}))
-      ->capture_default_str();
-  command->add_option("--spin-up-days", options->run.spin_up_days,
+  const scene::PhysicsSettings defaults;
+  const auto default_text = [](auto value) { return " (default " + std::to_string(value) + ")"; };
+  command->add_option("--sample-grid", options->sample_grid_n,
+                      "Sample points per patch: an N x N stratified grid" +
+                          default_text(defaults.sample_grid_n))
+      ->check(CLI::Range(1, 64));
+  command->add_option("--rays-per-point", options->rays_per_point,
+                      "Cosine-weighted hemisphere rays per sample point" +
+                          default_text(defaults.rays_per_point))
+      ->check(CLI::Range(1, 1 << 20));
+  command->add_option("--sensor-rays", options->sensor_rays,
+                      "Cosine-weighted rays per sensor plane" + default_text(defaults.sensor_rays))
+      ->check(CLI::Range(1, 1 << 24));
+  command->add_option("--sky", options->sky, "Diffuse sky radiance: perez (default) or isotropic")
+      ->check(CLI::IsMember({"perez", "isotropic"}));
+  command->add_option("--below-horizon", options->below_horizon,
+                      "What rays that leave the domain below the horizon see: ground (default, "
+                      "the open ground beyond the domain) or sky")
+      ->check(CLI::IsMember({"ground", "sky"}));
+  command->add_option("--spin-up-days", options->spin_up_days,
                       "Repeats of the first day before the period, so results do not depend "
-                      "on the initial temperatures")
-      ->check(CLI::Range(0, 30))
-      ->capture_default_str();
-  command->add_option("--indoor-temperature", options->run.indoor_temperature_C,
-                      "Indoor air temperature behind walls and roofs, C")
-      ->check(CLI::Range(-50.0, 60.0))
-      ->capture_default_str();
+                      "on the initial temperatures" + default_text(defaults.spin_up_days))
+      ->check(CLI::Range(0, 30));
+  command->add_option("--indoor-temperature", options->indoor_temperature_C,
+                      "Indoor air temperature behind walls and roofs, C (default 20)")
+      ->check(CLI::Range(-50.0, 60.0));
   command->add_option("--deep-soil-temperature", options->deep_soil_temperature_C,
                       "Soil temperature 1 m below the ground, C (default: the period's mean air "
                       "temperature)")
       ->check(CLI::Range(-50.0, 60.0));
-  add_backend_option(*command, options->run.backend);
+  add_backend_option(*command, options->backend);
   command->callback([options, &action] {
     action = [options] {
       using Clock = std::chrono::steady_clock;
       const auto start = Clock::now();
-      RunOptions run = options->run;
-      run.sky = options->sky == "isotropic" ? radiation::DiffuseSkyModel::isotropic
-                                            : radiation::DiffuseSkyModel::perez;
-      run.deep_soil_temperature_C = options->deep_soil_temperature_C;
+      scene::Scene scene = scene::load_scene(options->scene_path);
+      // The scene's <physics>, then what the command line overrides.
+      scene::PhysicsSettings& physics = scene.physics;
+      if (options->sample_grid_n) physics.sample_grid_n = *options->sample_grid_n;
+      if (options->rays_per_point) physics.rays_per_point = *options->rays_per_point;
+      if (options->sensor_rays) physics.sensor_rays = *options->sensor_rays;
+      if (options->spin_up_days) physics.spin_up_days = *options->spin_up_days;
+      if (options->sky) {
+        physics.sky = *options->sky == "isotropic" ? scene::DiffuseSky::isotropic
+                                                   : scene::DiffuseSky::perez;
+      }
+      if (options->below_horizon) {
+        physics.below_horizon = *options->below_horizon == "sky" ? scene::BelowHorizonMiss::sky
+                                                                 : scene::BelowHorizonMiss::ground;
+      }
+      if (options->indoor_temperature_C) physics.indoor_temperature_C = *options->indoor_temperature_C;
+      if (options->deep_soil_temperature_C) {
+        physics.deep_soil_temperature_C = *options->deep_soil_temperature_C;
+      }
+      RunOptions run = run_options_from(physics);
+      run.backend = options->backend;
       const FileLocation command_line{"command line", 0, 0};
       if (!options->epw_path.empty()) {
         run.weather = sky::WeatherSource{sky::WeatherSourceKind::epw, options->epw_path, {}, command_line};
       } else if (!options->umep_path.empty()) {
         run.weather = sky::WeatherSource{sky::WeatherSourceKind::umep, options->umep_path, {}, command_line};
       }
-      RunPipeline pipeline(scene::load_scene(options->scene_path), run);
+      RunPipeline pipeline(std::move(scene), run);
       for (const auto& warning : pipeline.warnings()) std::cerr << "urbanray: warning: " << warning << "\n";
       RunTiming timing;
       timing.setup_s = std::chrono::duration<double>(Clock::now() - start).count();

@@ -4,6 +4,7 @@
 // (from_patch,to_patch,F,F_stderr). The sample counts are CLI options until the scene's
 // <settings> element carries sample_grid_n and rays_per_point.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "apps/urbanray/backend_option.h"
@@ -25,8 +26,9 @@ void add_viewfactors_command(CLI::App& app, CommandAction& action) {
     std::string scene_path;
     std::string output_directory;
     std::string backend;
-    int sample_grid_n = viewfactor::ViewFactorSettings{}.sample_grid_n;
-    int rays_per_point = viewfactor::ViewFactorSettings{}.rays_per_point;
+    // When given, these override the scene's <physics>.
+    std::optional<int> sample_grid_n;
+    std::optional<int> rays_per_point;
   };
   auto options = std::make_shared<Options>();
   auto* command = app.add_subcommand(
@@ -36,13 +38,13 @@ void add_viewfactors_command(CLI::App& app, CommandAction& action) {
                       "Folder for patches.csv and viewfactors.csv")
       ->required();
   command->add_option("--sample-grid", options->sample_grid_n,
-                      "Sample points per patch: an N x N stratified grid")
-      ->check(CLI::Range(1, 64))
-      ->capture_default_str();
+                      "Sample points per patch: an N x N stratified grid (default: the scene's "
+                      "<physics sample_grid_n>, 4)")
+      ->check(CLI::Range(1, 64));
   command->add_option("--rays-per-point", options->rays_per_point,
-                      "Cosine-weighted hemisphere rays per sample point")
-      ->check(CLI::Range(1, 1 << 20))
-      ->capture_default_str();
+                      "Cosine-weighted hemisphere rays per sample point (default: the scene's "
+                      "<physics rays_per_point>, 64)")
+      ->check(CLI::Range(1, 1 << 20));
   add_backend_option(*command, options->backend);
   command->callback([options, &action] {
     action = [options] {
@@ -51,8 +53,11 @@ void add_viewfactors_command(CLI::App& app, CommandAction& action) {
       const auto elements = mesh::one_element_per_patch(mesh);
       const auto tracer = rt::make_ray_tracer(options->backend, mesh);
       viewfactor::ViewFactorSettings settings;
-      settings.sample_grid_n = options->sample_grid_n;
-      settings.rays_per_point = options->rays_per_point;
+      settings.sample_grid_n = options->sample_grid_n.value_or(scene.physics.sample_grid_n);
+      settings.rays_per_point = options->rays_per_point.value_or(scene.physics.rays_per_point);
+      if (scene.physics.below_horizon == scene::BelowHorizonMiss::sky) {
+        settings.below_horizon_miss = viewfactor::BelowHorizonMiss::sky;
+      }
       const auto view_factors =
           viewfactor::compute_view_factors(mesh, elements, *tracer, settings, scene.settings.seed);
       // Everything that can fail on the input has run: only now touch the output folder.

@@ -24,6 +24,22 @@ std::vector<sky::ForcingStep> with_spin_up(const std::vector<sky::ForcingStep>& 
   return forcing;
 }
 
+RunOptions run_options_from(const scene::PhysicsSettings& physics) {
+  RunOptions options;
+  options.view_factors.sample_grid_n = physics.sample_grid_n;
+  options.view_factors.rays_per_point = physics.rays_per_point;
+  options.view_factors.below_horizon_miss = physics.below_horizon == scene::BelowHorizonMiss::sky
+                                                ? viewfactor::BelowHorizonMiss::sky
+                                                : viewfactor::BelowHorizonMiss::ground_beyond_domain;
+  options.sensor_rays = physics.sensor_rays;
+  options.sky = physics.sky == scene::DiffuseSky::isotropic ? radiation::DiffuseSkyModel::isotropic
+                                                            : radiation::DiffuseSkyModel::perez;
+  options.spin_up_days = physics.spin_up_days;
+  options.indoor_temperature_C = physics.indoor_temperature_C;
+  options.deep_soil_temperature_C = physics.deep_soil_temperature_C;
+  return options;
+}
+
 namespace {
 
 std::vector<radiation::SensorPoint> sensor_points(const scene::Scene& scene) {

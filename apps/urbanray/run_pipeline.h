@@ -81,6 +81,9 @@ class RunPipeline {
   FieldRecorder* recorder_ = nullptr;
 };
 
+// The run options a scene's <physics> asks for (the command line may override them).
+RunOptions run_options_from(const scene::PhysicsSettings& physics);
+
 // The forcing of a run: the first day's steps repeated spin_up_days times, then every step
 // of the period. first_day_steps: how many steps the first day has (the steps before start +
 // 24 h, all of them for a shorter period).

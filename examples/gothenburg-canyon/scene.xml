@@ -9,6 +9,9 @@
 <scene version="1" name="gothenburg-canyon">
   <location latitude_deg="57.70" longitude_deg="12.00" utc_offset_h="1" elevation_m="10"/>
   <settings patch_size_m="3.0" seed="1"/>
+  <!-- The defaults, written out: docs/scene-format.md lists what each means. -->
+  <physics sample_grid_n="4" rays_per_point="64" sensor_rays="4096" sky="perez"
+           below_horizon="ground" spin_up_days="1" indoor_temperature_C="20"/>
   <time start="2003-07-30T00:00" end="2003-08-01T23:30" step_min="30"/>
   <weather clear_sky="true"/>
   <!-- 10 m of open ground around the blocks; beyond it, rays count as open ground. -->

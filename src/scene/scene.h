@@ -30,6 +30,22 @@ struct Settings {
   std::uint64_t seed = 1;     // every random choice derives from it
 };
 
+// How `urbanray run` samples and models the physics (<physics>); the command line may override
+// each value. docs/physics.md describes the models.
+enum class DiffuseSky : std::uint8_t { perez, isotropic };
+enum class BelowHorizonMiss : std::uint8_t { ground, sky };  // what a ray lost sideways stands for
+
+struct PhysicsSettings {
+  int sample_grid_n = 4;     // N x N sample points per patch
+  int rays_per_point = 64;   // hemisphere rays per sample point
+  int sensor_rays = 4096;    // rays per sensor plane
+  DiffuseSky sky = DiffuseSky::perez;
+  BelowHorizonMiss below_horizon = BelowHorizonMiss::ground;
+  int spin_up_days = 1;      // repeats of the first day before the period
+  double indoor_temperature_C = 20.0;
+  std::optional<double> deep_soil_temperature_C;  // default: the period's mean air temperature
+};
+
 // The ground: an axis-aligned rectangle at z = 0; building footprints are cut out of it.
 struct Ground {
   materials::MaterialId material;
@@ -77,6 +93,7 @@ struct Scene {
   std::filesystem::path source_path;  // the scene file, for resolving relative paths
   Location location;
   Settings settings;
+  PhysicsSettings physics;
   std::optional<sky::SimulationPeriod> period;  // <time>
   std::optional<sky::WeatherSource> weather;    // <weather>
   std::optional<Ground> ground;

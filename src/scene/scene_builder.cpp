@@ -1,7 +1,9 @@
 #include "scene/scene_builder.h"
 
 #include <filesystem>
+#include <initializer_list>
 #include <map>
+#include <string>
 
 #include "core/input_error.h"
 #include "scene/building_builder.h"
@@ -64,6 +66,65 @@ Settings build_settings(const std::optional<SettingsDescription>& description) {
   }
   if (description->seed) settings.seed = description->seed->value;
   return settings;
+}
+
+std::int64_t integer_in_range(const std::optional<Located<std::int64_t>>& value,
+                              const char* attribute, std::int64_t low, std::int64_t high,
+                              std::int64_t fallback) {
+  if (!value) return fallback;
+  if (value->value < low || value->value > high) {
+    throw InputError(value->where, value->label + ": " + attribute + " must be an integer within [" +
+                                       std::to_string(low) + ", " + std::to_string(high) + "]");
+  }
+  return value->value;
+}
+
+// One of `choices` (listed in the message when the value is none of them).
+std::size_t choice_of(const Located<std::string>& value, const char* attribute,
+                      std::initializer_list<const char*> choices) {
+  std::size_t index = 0;
+  std::string listed;
+  for (const char* choice : choices) {
+    if (value.value == choice) return index;
+    listed += (index++ ? ", " : "") + std::string(choice);
+  }
+  throw InputError(value.where, value.label + ": unknown " + attribute + " '" + value.value +
+                                    "'; valid: " + listed);
+}
+
+PhysicsSettings build_physics(const std::optional<PhysicsDescription>& description) {
+  PhysicsSettings physics;
+  if (!description) return physics;
+  const auto as_int = [](std::int64_t value) { return static_cast<int>(value); };
+  physics.sample_grid_n = as_int(integer_in_range(description->sample_grid_n, "sample_grid_n", 1,
+                                                  64, physics.sample_grid_n));
+  physics.rays_per_point = as_int(integer_in_range(description->rays_per_point,
+                                                   "rays_per_point", 1, 1 << 20,
+                                                   physics.rays_per_point));
+  physics.sensor_rays = as_int(integer_in_range(description->sensor_rays, "sensor_rays", 1,
+                                                1 << 24, physics.sensor_rays));
+  physics.spin_up_days = as_int(integer_in_range(description->spin_up_days, "spin_up_days", 0,
+                                                 30, physics.spin_up_days));
+  if (description->sky) {
+    physics.sky = choice_of(*description->sky, "sky", {"perez", "isotropic"}) == 0
+                      ? DiffuseSky::perez
+                      : DiffuseSky::isotropic;
+  }
+  if (description->below_horizon) {
+    physics.below_horizon =
+        choice_of(*description->below_horizon, "below_horizon", {"ground", "sky"}) == 0
+            ? BelowHorizonMiss::ground
+            : BelowHorizonMiss::sky;
+  }
+  if (description->indoor_temperature_C) {
+    physics.indoor_temperature_C = in_range(description->indoor_temperature_C,
+                                            "indoor_temperature_C", -50, 60, "degrees Celsius");
+  }
+  if (description->deep_soil_temperature_C) {
+    physics.deep_soil_temperature_C = in_range(
+        description->deep_soil_temperature_C, "deep_soil_temperature_C", -50, 60, "degrees Celsius");
+  }
+  return physics;
 }
 
 Ground build_ground(const GroundDescription& description) {
@@ -212,6 +273,7 @@ Scene build_scene(const SceneDescription& description, std::vector<std::string>*
   scene.source_path = description.path;
   scene.location = build_location(description.location);
   scene.settings = build_settings(description.settings);
+  scene.physics = build_physics(description.physics);
   if (description.time) scene.period = build_period(*description.time, scene.location);
   if (description.weather) {
     scene.weather = build_weather(*description.weather, description.path);

@@ -37,6 +37,13 @@ struct SettingsDescription {
   std::optional<Located<std::uint64_t>> seed;
 };
 
+struct PhysicsDescription {
+  FileLocation where;
+  std::optional<Located<std::int64_t>> sample_grid_n, rays_per_point, sensor_rays, spin_up_days;
+  std::optional<Located<std::string>> sky, below_horizon;
+  std::optional<Located<double>> indoor_temperature_C, deep_soil_temperature_C;
+};
+
 struct GroundDescription {
   FileLocation where;
   std::optional<Located<std::string>> material;
@@ -106,6 +113,7 @@ struct SceneDescription {
   Located<std::string> name;
   std::optional<LocationDescription> location;
   std::optional<SettingsDescription> settings;
+  std::optional<PhysicsDescription> physics;
   std::optional<TimeDescription> time;
   std::optional<WeatherDescription> weather;
   std::optional<GroundDescription> ground;

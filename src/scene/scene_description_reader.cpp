@@ -92,6 +92,22 @@ SettingsDescription read_settings(const XmlSource& source, pugi::xml_node node) 
   return settings;
 }
 
+PhysicsDescription read_physics(const XmlSource& source, pugi::xml_node node) {
+  ElementReader reader(source, node);
+  PhysicsDescription physics;
+  physics.where = reader.location();
+  physics.sample_grid_n = reader.optional_attribute<std::int64_t>("sample_grid_n");
+  physics.rays_per_point = reader.optional_attribute<std::int64_t>("rays_per_point");
+  physics.sensor_rays = reader.optional_attribute<std::int64_t>("sensor_rays");
+  physics.sky = reader.optional_attribute<std::string>("sky");
+  physics.below_horizon = reader.optional_attribute<std::string>("below_horizon");
+  physics.spin_up_days = reader.optional_attribute<std::int64_t>("spin_up_days");
+  physics.indoor_temperature_C = reader.optional_attribute<double>("indoor_temperature_C");
+  physics.deep_soil_temperature_C = reader.optional_attribute<double>("deep_soil_temperature_C");
+  reader.finish();
+  return physics;
+}
+
 TimeDescription read_time(const XmlSource& source, pugi::xml_node node) {
   ElementReader reader(source, node);
   TimeDescription time;
@@ -247,6 +263,7 @@ SceneDescription read_scene_description(const XmlSource& source) {
   scene.name = reader.required_attribute<std::string>("name");
   const auto location = reader.optional_child("location");
   const auto settings = reader.optional_child("settings");
+  const auto physics = reader.optional_child("physics");
   const auto time = reader.optional_child("time");
   const auto weather = reader.optional_child("weather");
   const auto ground = reader.optional_child("ground");
@@ -258,6 +275,7 @@ SceneDescription read_scene_description(const XmlSource& source) {
   // Step 3: the children, in the order of the format.
   if (location) scene.location = read_location(source, *location);
   if (settings) scene.settings = read_settings(source, *settings);
+  if (physics) scene.physics = read_physics(source, *physics);
   if (time) scene.time = read_time(source, *time);
   if (weather) scene.weather = read_weather(source, *weather);
   if (ground) scene.ground = read_ground(source, *ground);

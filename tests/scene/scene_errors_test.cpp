@@ -52,7 +52,7 @@ TEST(SceneErrors, BadVersion) {
 
 TEST(SceneErrors, UnknownElement) {
   EXPECT_TRUE(scene_fails(scene_with("  <settings/>\n  <bulding/>\n"), 3, 3,
-                          "<bulding>: unknown element in <scene>; valid: location, settings, time, weather, "
+                          "<bulding>: unknown element in <scene>; valid: location, settings, physics, time, weather, "
                           "ground, buildings, surfaces, sensors"));
   EXPECT_TRUE(scene_fails(scene_with("  <buildings>\n    <box/>\n  </buildings>\n"), 3, 5,
                           "<box>: unknown element in <buildings>; valid: building"));
