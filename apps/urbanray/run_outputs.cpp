@@ -59,6 +59,10 @@ std::string run_summary_json(const RunPipeline& pipeline, const RunTiming& timin
     max_beyond = std::max(max_beyond, vf.sky.beyond_domain_fraction[e]);
   }
   for (const double se : vf.factors.factor_stderr) max_factor_stderr = std::max(max_factor_stderr, se);
+  double max_sensor_stderr = 0.0;
+  for (const viewfactor::PointView& view : pipeline.sensor_model().views()) {
+    max_sensor_stderr = std::max(max_sensor_stderr, view.sky_view_stderr);
+  }
 
   nlohmann::ordered_json json;
   json["urbanray_version"] = kVersion;
@@ -94,6 +98,7 @@ std::string run_summary_json(const RunPipeline& pipeline, const RunTiming& timin
       {"max_element_factor_stderr", max_factor_stderr},
       {"max_beyond_domain_fraction", max_beyond},
       {"sensor_rays_per_plane", pipeline.options().sensor_rays},
+      {"max_sensor_sky_view_factor_stderr", max_sensor_stderr},
   };
   json["radiation"] = {
       {"sky_model", pipeline.options().sky == radiation::DiffuseSkyModel::perez ? "perez" : "isotropic"},

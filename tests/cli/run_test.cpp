@@ -73,6 +73,8 @@ TEST_F(Run, GothenburgCanyonWritesEveryOutput) {
   const auto out = dir_ / "canyon";
   const auto result = run_urbanray("run " + kCanyon + " --out " + out.string() + kQuick);
   ASSERT_EQ(result.exit_code, 0) << result.output;
+  // Not a terminal here: no progress bar.
+  EXPECT_EQ(result.output.find('\r'), std::string::npos);
 
   // summary.json: counts, rays, time per model, and energy closure to 0.01 W/m2.
   const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
