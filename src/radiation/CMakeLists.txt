@@ -3,6 +3,7 @@
 urbanray_module(radiation
   SOURCES
     exchange_solver.cpp
+    exchange_geometry.cpp
     sky_patch_radiance.cpp
     element_surfaces.cpp
     shortwave.cpp

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "radiation/element_surfaces.h"
+#include "radiation/exchange_geometry.h"
 #include "radiation/exchange_solver.h"
 #include "viewfactor/element_factors.h"
 #include "viewfactor/sky_view.h"
@@ -32,9 +33,7 @@ class LongwaveSolver {
                        std::span<double> incoming_W_m2, std::span<double> outgoing_W_m2);
 
  private:
-  const ElementSurfaces& surfaces_;
-  const viewfactor::SkyView& sky_view_;
-  const viewfactor::ElementFactors& factors_;
+  ExchangeGeometry geometry_;
   ExchangeSettings settings_;
   std::vector<double> external_W_m2_;
   std::vector<double> emitted_W_m2_;

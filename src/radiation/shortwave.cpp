@@ -15,22 +15,18 @@ ShortwaveSolver::ShortwaveSolver(const ElementSurfaces& surfaces,
                                  const viewfactor::SkyView& sky_view,
                                  const viewfactor::ElementFactors& factors,
                                  ExchangeSettings settings)
-    : surfaces_(surfaces),
-      sky_view_(sky_view),
-      factors_(factors),
+    : geometry_(surfaces, sky_view, factors),
       settings_(settings),
       external_W_m2_(surfaces.size(), 0.0),
       incoming_W_m2_(surfaces.size(), 0.0),
-      zero_emission_(surfaces.size(), 0.0) {
-  UR_CHECK(sky_view.sky_view_factor.size() == surfaces.size() &&
-               factors.element_count() == surfaces.size(),
-           "view factors and surfaces of the same elements");
-}
+      zero_emission_(surfaces.size(), 0.0) {}
 
 ExchangeResult ShortwaveSolver::solve(const ShortwaveSky& sky,
                                       std::span<const double> sunlit_fraction,
                                       const ShortwaveFields& fields) {
-  const std::size_t n = surfaces_.size();
+  const ElementSurfaces& surfaces = geometry_.surfaces;
+  const viewfactor::SkyView& sky_view = geometry_.sky_view;
+  const std::size_t n = geometry_.size();
   UR_CHECK(sunlit_fraction.size() == n && fields.direct_W_m2.size() == n &&
                fields.diffuse_W_m2.size() == n && fields.reflected_W_m2.size() == n &&
                fields.absorbed_W_m2.size() == n && fields.outgoing_W_m2.size() == n,
@@ -42,27 +38,27 @@ ExchangeResult ShortwaveSolver::solve(const ShortwaveSky& sky,
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024),
                     [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
-      const double cos_incidence = std::max(0.0, dot(surfaces_.normal[i], sky.sun_direction));
+      const double cos_incidence = std::max(0.0, dot(surfaces.normal[i], sky.sun_direction));
       fields.direct_W_m2[i] = sky.dni_W_m2 * cos_incidence * sunlit_fraction[i];
-      const std::span<const float> weights = sky_view_.patch_weights(static_cast<std::uint32_t>(i));
+      const std::span<const float> weights = sky_view.patch_weights(static_cast<std::uint32_t>(i));
       double binned = 0.0;
       double weighted_radiance = 0.0;
       for (std::size_t k = 0; k < weights.size(); ++k) {
         binned += weights[k];
         weighted_radiance += weights[k] * sky.patch_radiance_W_m2_sr[k];
       }
-      const double unbinned = std::max(0.0, sky_view_.sky_view_factor[i] - binned);
+      const double unbinned = std::max(0.0, sky_view.sky_view_factor[i] - binned);
       fields.diffuse_W_m2[i] = std::numbers::pi * weighted_radiance + unbinned * sky.dhi_W_m2;
       external_W_m2_[i] = fields.direct_W_m2[i] + fields.diffuse_W_m2[i] +
-                          sky_view_.beyond_domain_fraction[i] * sky.beyond_domain_radiosity_W_m2;
+                          sky_view.beyond_domain_fraction[i] * sky.beyond_domain_radiosity_W_m2;
     }
   });
 
   // Step 2: multiple reflections between the surfaces, starting from no reflection (the sun
   // moves between steps, so the last step's solution is no better a start).
   std::copy(external_W_m2_.begin(), external_W_m2_.end(), incoming_W_m2_.begin());
-  const ExchangeResult result = solve_exchange(factors_, external_W_m2_, zero_emission_,
-                                               surfaces_.albedo, incoming_W_m2_,
+  const ExchangeResult result = solve_exchange(geometry_.factors, external_W_m2_, zero_emission_,
+                                               surfaces.albedo, incoming_W_m2_,
                                                fields.outgoing_W_m2, settings_);
 
   // Step 3: split the incident total, and what is absorbed.
@@ -70,7 +66,7 @@ ExchangeResult ShortwaveSolver::solve(const ShortwaveSky& sky,
                     [&](const tbb::blocked_range<std::size_t>& range) {
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       fields.reflected_W_m2[i] = incoming_W_m2_[i] - fields.direct_W_m2[i] - fields.diffuse_W_m2[i];
-      fields.absorbed_W_m2[i] = (1.0 - surfaces_.albedo[i]) * incoming_W_m2_[i];
+      fields.absorbed_W_m2[i] = (1.0 - surfaces.albedo[i]) * incoming_W_m2_[i];
     }
   });
   return result;

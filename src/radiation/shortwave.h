@@ -16,6 +16,7 @@
 
 #include "core/vec.h"
 #include "radiation/element_surfaces.h"
+#include "radiation/exchange_geometry.h"
 #include "radiation/exchange_solver.h"
 #include "viewfactor/element_factors.h"
 #include "viewfactor/sky_view.h"
@@ -50,9 +51,7 @@ class ShortwaveSolver {
                        const ShortwaveFields& fields);
 
  private:
-  const ElementSurfaces& surfaces_;
-  const viewfactor::SkyView& sky_view_;
-  const viewfactor::ElementFactors& factors_;
+  ExchangeGeometry geometry_;
   ExchangeSettings settings_;
   std::vector<double> external_W_m2_;
   std::vector<double> incoming_W_m2_;
