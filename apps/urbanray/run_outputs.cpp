@@ -13,7 +13,6 @@
 #include "output/viewfactor_tables.h"
 #include "output/vtk_polydata.h"
 #include "sky/local_time.h"
-#include "sky/simulation_period.h"
 
 namespace urbanray::cli {
 namespace {
@@ -140,15 +139,15 @@ std::vector<std::string> write_run_outputs(const RunPipeline& pipeline, const Ru
   const output::VtkPolyDataWriter vtk(mesh, elements);
   std::vector<output::PvdEntry> collection;
   std::filesystem::create_directories(out / "paraview" / "steps");
-  const sky::LocalDateTime& first = pipeline.simulation().forcing().front().time;
   for (std::size_t r = 0; r < recorder.recorded_steps(); ++r) {
     const std::size_t step = recorder.step_index(r);
     const std::vector<output::ElementFieldView> fields = recorded_fields(recorder, r);
     series.append_step(step_time_iso(pipeline, step), fields);
     const std::string file = output::vtk_step_file_name(r);
     write_file_atomically(out / "paraview" / file, vtk.xml(fields));
-    collection.push_back(
-        {sky::seconds_between(first, pipeline.simulation().forcing()[step].time), file});
+    // Seconds since the period's start: steps are equal, so exactly (step - spin-up) * dt.
+    const std::size_t period_step = step - pipeline.simulation().spin_up_steps();
+    collection.push_back({static_cast<double>(period_step) * pipeline.simulation().step_s(), file});
   }
   write("elements.csv", series.text());
   write("paraview/run.pvd", output::vtk_pvd_xml(collection));
