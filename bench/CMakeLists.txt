@@ -24,3 +24,11 @@ urbanray_target_settings(urbanray_bench_rt)
 add_executable(urbanray_bench_sky sky_bench.cpp)
 target_link_libraries(urbanray_bench_sky PRIVATE urbanray::sky benchmark::benchmark)
 urbanray_target_settings(urbanray_bench_sky)
+
+# urbanray_bench_physics: one step of shortwave, longwave and energy balance on cities of
+# ~10^3 to ~10^6 elements, with bytes per element (docs/performance.md).
+add_executable(urbanray_bench_physics physics_bench.cpp)
+target_link_libraries(urbanray_bench_physics PRIVATE urbanray::radiation urbanray::energy
+                      urbanray::viewfactor urbanray::simulation urbanray_test_support
+                      benchmark::benchmark TBB::tbb)
+urbanray_target_settings(urbanray_bench_physics)
