@@ -113,32 +113,35 @@ void ConductionSolver::solve_increment(double dt_s, double p_W_m2, double q_W_m2
                                        std::vector<double>& increment_K) const {
   UR_CHECK(dt_s > 0.0 && std::isfinite(dt_s), "a positive finite time step");
   const std::size_t n = temperature_K_.size();
-  lower_.assign(n, 0.0);
-  upper_.assign(n, 0.0);
-  diagonal_.resize(n);
-  rhs_.resize(n);
+  // Work arrays of the solve: one set per thread, not per solver, so that a city of solvers
+  // does not hold them all (they are half a solver's memory otherwise).
+  thread_local std::vector<double> lower, diagonal, upper, rhs, scratch;
+  lower.assign(n, 0.0);
+  upper.assign(n, 0.0);
+  diagonal.resize(n);
+  rhs.resize(n);
   const std::vector<double>& t = temperature_K_;
   // Row i: C_i/dt dT_i = (flux in) - (flux out), both at T_old + dT; the old-time part of
   // each flux goes to the right side, the increment part to the matrix.
   for (std::size_t i = 0; i < n; ++i) {
-    diagonal_[i] = capacity_J_m2K_[i] / dt_s;
-    rhs_[i] = 0.0;
+    diagonal[i] = capacity_J_m2K_[i] / dt_s;
+    rhs[i] = 0.0;
   }
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const double g = conductance_W_m2K_[i];
     const double flux = g * (t[i] - t[i + 1]);
-    diagonal_[i] += g;
-    diagonal_[i + 1] += g;
-    upper_[i] = -g;
-    lower_[i + 1] = -g;
-    rhs_[i] -= flux;
-    rhs_[i + 1] += flux;
+    diagonal[i] += g;
+    diagonal[i + 1] += g;
+    upper[i] = -g;
+    lower[i + 1] = -g;
+    rhs[i] -= flux;
+    rhs[i + 1] += flux;
   }
-  diagonal_[0] += q_W_m2K;
-  rhs_[0] += p_W_m2 - q_W_m2K * t[0];
-  diagonal_[n - 1] += inner_conductance_W_m2K_;
-  rhs_[n - 1] -= inner_conductance_W_m2K_ * (t[n - 1] - inner_.temperature_K);
-  solve_tridiagonal(lower_, diagonal_, upper_, rhs_, increment_K, scratch_);
+  diagonal[0] += q_W_m2K;
+  rhs[0] += p_W_m2 - q_W_m2K * t[0];
+  diagonal[n - 1] += inner_conductance_W_m2K_;
+  rhs[n - 1] -= inner_conductance_W_m2K_ * (t[n - 1] - inner_.temperature_K);
+  solve_tridiagonal(lower, diagonal, upper, rhs, increment_K, scratch);
 }
 
 void ConductionSolver::commit(const std::vector<double>& increment_K, double p_W_m2,
@@ -226,8 +229,8 @@ double ConductionSolver::temperature_at_depth_K(double depth_m) const {
 
 std::size_t ConductionSolver::memory_bytes() const {
   std::size_t bytes = sizeof(*this);
-  const std::initializer_list<const std::vector<double>*> arrays = {&dx_m_, &centres_m_, &capacity_J_m2K_, &conductance_W_m2K_, &temperature_K_, &lower_,
-        &diagonal_, &upper_, &rhs_, &scratch_};
+  const std::initializer_list<const std::vector<double>*> arrays = {
+      &dx_m_, &centres_m_, &capacity_J_m2K_, &conductance_W_m2K_, &temperature_K_};
   for (const std::vector<double>* array : arrays) bytes += array->capacity() * sizeof(double);
   return bytes;
 }

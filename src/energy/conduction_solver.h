@@ -126,8 +126,6 @@ class ConductionSolver {
   double surface_temperature_K_;
   double surface_flux_W_m2_ = 0.0;
   double inner_flux_W_m2_ = 0.0;
-  // Work arrays of the implicit solve, kept to avoid allocating every step.
-  mutable std::vector<double> lower_, diagonal_, upper_, rhs_, scratch_;
 };
 
 }  // namespace urbanray::energy
