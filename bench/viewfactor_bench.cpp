@@ -4,20 +4,24 @@
 #include "viewfactor_bench.h"
 
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
 
 #include <map>
 #include <memory>
+#include <string>
 
 #include "bench_cities.h"
 #include "bench_registry.h"
 #include "mesh/element.h"
+#include "viewfactor/hemisphere_batch.h"
 
 namespace urbanray::bench {
 namespace {
 
 constexpr std::uint64_t kSeed = 1;
 
-// Forwards to the benchmark's tracer, keeping a copy of every ray.
+// Forwards to the benchmark's tracer, keeping a copy of every ray (not thread-safe: record
+// on one thread).
 class RecordingTracer final : public rt::RayTracer {
  public:
   RecordingTracer(const rt::RayTracer& inner, std::vector<rt::Ray>& sink)
@@ -55,6 +59,9 @@ const std::vector<rt::Ray>& view_factor_rays(std::size_t building_count) {
     rays = std::make_unique<std::vector<rt::Ray>>();
     const BenchCity& city = bench_city(building_count);
     const RecordingTracer recorder(bench_tracer(building_count), *rays);
+    // compute_view_factors calls the tracer from several threads at once; on one thread its
+    // calls come one after another.
+    const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
     viewfactor::compute_view_factors(city.mesh, mesh::one_element_per_patch(city.mesh), recorder,
                                      bench_view_factor_settings(), kSeed);
   }
@@ -75,6 +82,9 @@ void BM_ViewFactors_Sampling(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(rays));
   state.counters["elements"] = static_cast<double>(elements.elements.size());
+  // Which vector kernel drew the directions (the rates depend on it).
+  const viewfactor::HemisphereBatch directions(bench_view_factor_settings().rays_per_point);
+  state.SetLabel("directions: " + std::string(directions.kernel_name()));
 }
 
 }  // namespace urbanray::bench

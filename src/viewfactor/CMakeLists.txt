@@ -4,12 +4,15 @@ urbanray_module(viewfactor
   SOURCES
     sample_points.cpp
     hemisphere_sampling.cpp
+    hemisphere_batch.cpp
     tregenza_bin.cpp
     sky_view.cpp
     element_factors.cpp
     sunlit_fraction.cpp
     view_factors.cpp
+    large_vector.cpp
     point_view.cpp
     view_factor_model.cpp
   PUBLIC_DEPS urbanray::core urbanray::mesh urbanray::rt urbanray::sky urbanray::simulation
+  PRIVATE_DEPS TBB::tbb
 )

@@ -35,6 +35,10 @@ class RandomStream {
   }
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
+  // The state before the next draw: draw k (k = 1, 2, ...) from here is the SplitMix64
+  // finaliser of state() + k * 0x9E3779B97F4A7C15, so vector code can draw many at once.
+  std::uint64_t state() const { return state_; }
+
  private:
   std::uint64_t state_;
 };

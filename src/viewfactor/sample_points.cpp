@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <span>
 
 #include "core/check.h"
+#include "viewfactor/large_vector.h"
+#include "viewfactor/ordered_chunks.h"
 #include "viewfactor/random_stream.h"
 
 namespace urbanray::viewfactor {
@@ -16,9 +19,11 @@ struct FacePolygon {
   int count = 4;
 };
 
-std::vector<FacePolygon> patch_polygons(const mesh::Mesh& mesh, const mesh::Patch& patch) {
+// The patch's primitives in face coordinates, into `polygons` (a buffer reused per patch).
+void patch_polygons(const mesh::Mesh& mesh, const mesh::Patch& patch,
+                    std::vector<FacePolygon>& polygons) {
   const mesh::FaceFrame& frame = mesh.faces[patch.face_id].frame;
-  std::vector<FacePolygon> polygons;
+  polygons.clear();
   for (std::uint32_t k = 0; k < patch.primitive_count; ++k) {
     const auto& prim = mesh.primitives[patch.first_primitive + k];
     FacePolygon polygon;
@@ -29,7 +34,6 @@ std::vector<FacePolygon> patch_polygons(const mesh::Mesh& mesh, const mesh::Patc
     }
     polygons.push_back(polygon);
   }
-  return polygons;
 }
 
 // Convex polygon containment: the point is on the same side of every edge (either winding).
@@ -53,6 +57,16 @@ bool inside_patch(const std::vector<FacePolygon>& polygons, Vec2 p) {
   return false;
 }
 
+// One chunk's points and per-patch counts, reused by every chunk through its slot.
+struct PatchChunkWork {
+  std::vector<SamplePoint> points;
+  std::vector<std::uint32_t> point_count;  // per patch of the chunk
+  std::vector<FacePolygon> polygons;
+};
+
+// Patches per chunk: ~40 ns of work each (one point per patch), so chunks of ~40 us and up.
+constexpr std::size_t kPatchesPerChunk = 1024;
+
 }  // namespace
 
 SamplePoints make_sample_points(const mesh::Mesh& mesh, const mesh::ElementTable& elements,
@@ -61,14 +75,23 @@ SamplePoints make_sample_points(const mesh::Mesh& mesh, const mesh::ElementTable
   UR_CHECK(elements.first_element_of_patch.size() == mesh.patches.size() + 1,
            "element table matches the mesh");
   SamplePoints result;
-  result.first_point_of_patch.reserve(mesh.patches.size() + 1);
-  result.points_per_element.assign(elements.elements.size(), 0);
+  const std::size_t patch_count = mesh.patches.size();
+  const auto strata = static_cast<std::size_t>(grid_n) * static_cast<std::size_t>(grid_n);
+  // At most N^2 points per patch, and all but clipped patches get that many: a bound that is
+  // nearly exact (pages never written cost no memory).
+  reserve_large(result.points, patch_count * strata);
+  reserve_large(result.first_point_of_patch, patch_count + 1);
+  // Patches own disjoint elements, so chunks count their own elements' points in place.
+  resize_large(result.points_per_element, elements.elements.size(), std::uint32_t{0});
   const double inv_n = 1.0 / static_cast<double>(grid_n);
 
-  for (const mesh::Patch& patch : mesh.patches) {
-    result.first_point_of_patch.push_back(static_cast<std::uint32_t>(result.points.size()));
+  // Patch p's points, appended to `points`: its own random stream, so any chunking gives
+  // the same points.
+  const auto sample_patch = [&](const mesh::Patch& patch, PatchChunkWork& work) {
     const mesh::FaceFrame& frame = mesh.faces[patch.face_id].frame;
-    const std::vector<FacePolygon> polygons = patch_polygons(mesh, patch);
+    patch_polygons(mesh, patch, work.polygons);
+    const std::vector<FacePolygon>& polygons = work.polygons;
+    std::vector<SamplePoint>& points = work.points;
     const Vec2 lo = patch.cell.min_m;
     const Vec2 size = patch.cell.max_m - patch.cell.min_m;
     RandomStream rng(seed, kSamplePointStream, patch.id);
@@ -80,9 +103,9 @@ SamplePoints make_sample_points(const mesh::Mesh& mesh, const mesh::ElementTable
       point.patch_id = patch.id;
       point.element_id = elements.element_at(patch.id, uv);
       ++result.points_per_element[point.element_id];
-      result.points.push_back(point);
+      points.push_back(point);
     };
-    const std::size_t before = result.points.size();
+    const std::size_t before = points.size();
     for (int row = 0; row < grid_n; ++row) {
       for (int column = 0; column < grid_n; ++column) {
         for (int attempt = 0; attempt < kRedrawsPerStratum; ++attempt) {
@@ -97,7 +120,7 @@ SamplePoints make_sample_points(const mesh::Mesh& mesh, const mesh::ElementTable
         }
       }
     }
-    if (result.points.size() == before && !polygons.empty()) {
+    if (points.size() == before && !polygons.empty()) {
       const FacePolygon& first = polygons.front();
       Vec2 centre{0.0, 0.0};
       for (int c = 0; c < first.count; ++c) {
@@ -106,12 +129,40 @@ SamplePoints make_sample_points(const mesh::Mesh& mesh, const mesh::ElementTable
       add_point(centre * (1.0 / static_cast<double>(first.count)));
     }
     // Group the patch's points by element (stable: keeps the stratum order within each), so
-    // the accumulators see every element's points together.
-    std::stable_sort(result.points.begin() + static_cast<std::ptrdiff_t>(before),
-                     result.points.end(), [](const SamplePoint& a, const SamplePoint& b) {
-                       return a.element_id < b.element_id;
-                     });
-  }
+    // the accumulators see every element's points together. Mostly one element: no sort.
+    const auto patch_first = points.begin() + static_cast<std::ptrdiff_t>(before);
+    const auto by_element = [](const SamplePoint& a, const SamplePoint& b) {
+      return a.element_id < b.element_id;
+    };
+    if (!std::is_sorted(patch_first, points.end(), by_element)) {
+      std::stable_sort(patch_first, points.end(), by_element);
+    }
+    return static_cast<std::uint32_t>(points.size() - before);
+  };
+
+  // Chunks of patches in parallel, appended in patch order.
+  const std::size_t chunk_count = (patch_count + kPatchesPerChunk - 1) / kPatchesPerChunk;
+  std::vector<PatchChunkWork> slots(chunk_slot_count());
+  for_each_chunk_in_order(
+      chunk_count, slots.size(),
+      [&](std::size_t slot, std::size_t chunk) {
+        PatchChunkWork& work = slots[slot];
+        work.points.clear();
+        work.point_count.clear();
+        const std::size_t last = std::min(patch_count, (chunk + 1) * kPatchesPerChunk);
+        for (std::size_t p = chunk * kPatchesPerChunk; p < last; ++p) {
+          work.point_count.push_back(sample_patch(mesh.patches[p], work));
+        }
+      },
+      [&](std::size_t slot, std::size_t /*chunk*/) {
+        const PatchChunkWork& work = slots[slot];
+        auto offset = static_cast<std::uint32_t>(result.points.size());
+        for (const std::uint32_t count : work.point_count) {
+          result.first_point_of_patch.push_back(offset);
+          offset += count;
+        }
+        append_large(result.points, std::span<const SamplePoint>(work.points));
+      });
   result.first_point_of_patch.push_back(static_cast<std::uint32_t>(result.points.size()));
   return result;
 }

@@ -1,7 +1,8 @@
 // The view-factor model's entry point: sample points on every patch, M cosine-weighted
-// hemisphere rays from each, traced in large batches through the RayTracer interface (so the
-// backend's parallelism is used), and from the very same rays the sky view factor, the
-// Tregenza sky bins and the sparse element-to-element factors. Closure holds per element by
+// hemisphere rays from each, traced through the RayTracer interface, and from the very same
+// rays the sky view factor, the Tregenza sky bins and the sparse element-to-element factors.
+// Chunks of whole elements (~8k rays) are generated, traced and reduced in parallel, each on
+// one core from start to end, and appended in element order. Closure holds per element by
 // construction: every ray lands in exactly one of sky, an element, or beyond the domain, so
 //   sky_view_factor + sum_j F_ij + beyond_domain_fraction = 1
 // up to floating-point rounding.
@@ -29,7 +30,7 @@ enum class BelowHorizonMiss : std::uint8_t {
 struct ViewFactorSettings {
   int sample_grid_n = 4;     // N x N sample points per patch
   int rays_per_point = 64;   // M hemisphere rays per sample point (a square is stratified fully)
-  std::size_t rays_per_batch = 65536;  // rays handed to the ray tracer per call
+  std::size_t rays_per_batch = 65536;  // at most this many rays per ray-tracer call
   BelowHorizonMiss below_horizon_miss = BelowHorizonMiss::ground_beyond_domain;
 };
 
