@@ -45,6 +45,7 @@
 #include "radiation/longwave_model.h"
 #include "radiation/shortwave.h"
 #include "radiation/shortwave_model.h"
+#include "radiation/sky_patch_radiance.h"
 #include "rt/ray_tracer_factory.h"
 #include "simulation/field_state.h"
 #include "simulation/simulation.h"
@@ -220,7 +221,7 @@ std::unique_ptr<PhysicsCity> build_city(long element_target) {
   // Step 3: the skies of the step (per step and independent of the element count).
   const materials::MaterialId ground = city->scene.ground->material;
   city->shortwave_sky = radiation::shortwave_sky(forcing, radiation::DiffuseSkyModel::perez,
-                                                 sky::tregenza_patches(),
+                                                 radiation::TregenzaSkyQuadrature(sky::tregenza_patches()),
                                                  materials::material_properties(ground).albedo);
   city->longwave_sky =
       radiation::longwave_sky(forcing, materials::material_properties(ground).emissivity);
@@ -403,10 +404,10 @@ void BM_PhysicsStep(benchmark::State& state) {
 // independent of the element count, timed once to show it is negligible.
 void BM_ShortwaveSky_Perez(benchmark::State& state) {
   const sky::ForcingStep forcing = noon_forcing();
-  const std::vector<sky::SkyPatch> patches = sky::tregenza_patches();
+  const radiation::TregenzaSkyQuadrature quadrature(sky::tregenza_patches());
   for (auto _ : state) {
     radiation::ShortwaveSky sky =
-        radiation::shortwave_sky(forcing, radiation::DiffuseSkyModel::perez, patches, 0.12);
+        radiation::shortwave_sky(forcing, radiation::DiffuseSkyModel::perez, quadrature, 0.12);
     benchmark::DoNotOptimize(sky.patch_radiance_W_m2_sr.data());
   }
 }

@@ -8,6 +8,7 @@
 #include "materials/material_catalog.h"
 #include "radiation/element_surfaces.h"
 #include "radiation/shortwave.h"
+#include "radiation/sky_patch_radiance.h"
 #include "simulation/model.h"
 #include "simulation/simulation.h"
 #include "sky/perez_sky.h"
@@ -54,7 +55,7 @@ class ShortwaveModel final : public simulation::Model {
   ShortwaveSettings settings_;
   const ElementSurfaces& surfaces_;
   std::optional<ShortwaveSolver> solver_;
-  std::vector<sky::SkyPatch> patches_;
+  std::optional<TregenzaSkyQuadrature> sky_quadrature_;
   ShortwaveSky sky_;
   int max_iterations_ = 0;
   int unconverged_steps_ = 0;
@@ -62,6 +63,6 @@ class ShortwaveModel final : public simulation::Model {
 
 // The sky of one step: the sun and the Tregenza patch radiances (zero at night).
 ShortwaveSky shortwave_sky(const sky::ForcingStep& forcing, DiffuseSkyModel model,
-                           const std::vector<sky::SkyPatch>& patches, double ground_albedo);
+                           const TregenzaSkyQuadrature& sky_quadrature, double ground_albedo);
 
 }  // namespace urbanray::radiation

@@ -4,14 +4,15 @@
 // patch: w_ik = (1/pi) * integral over the visible part of patch k of cos(theta_i) d omega.
 // With the patch's radiance taken as its mean L_k, the diffuse sky irradiance on element i is
 //   E_i = integral L cos(theta_i) d omega = pi * sum_k w_ik L_k.
-// L_k comes from the patch's share of the diffuse horizontal irradiance (SkyRadiance::
-// patch_shares): share_k DHI = integral over patch k of L cos(zeta) d omega = L_k P_k, with
-// P_k = integral over the patch of cos(zeta) d omega = pi (sin^2 a_max - sin^2 a_min) * (azimuth
-// width / 360) its projected solid angle. The isotropic sky gives L_k = DHI / pi exactly.
+// L_k comes from the patch's share of the diffuse horizontal irradiance: share_k DHI =
+// integral over patch k of L cos(zeta) d omega = L_k P_k, with P_k = integral over the patch
+// of cos(zeta) d omega = pi (sin^2 a_max - sin^2 a_min) * (azimuth width / 360) its projected
+// solid angle. The isotropic sky gives L_k = DHI / pi exactly.
 #pragma once
 
 #include <vector>
 
+#include "core/vec.h"
 #include "sky/perez_sky.h"
 
 namespace urbanray::radiation {
@@ -19,8 +20,37 @@ namespace urbanray::radiation {
 // Projected solid angle (integral of cos zenith d omega) of a sky patch, sr.
 double projected_solid_angle_sr(const sky::SkyPatch& patch);
 
-// L_k for every patch, W m-2 sr-1, in the order of `patches`.
+// L_k for every patch, W m-2 sr-1, in the order of `patches`, from a sky radiance
+// distribution (SkyRadiance::patch_shares: 16 x 16 cells per patch, normalised on its own
+// finer grid). The reference the per-step quadrature below is tested against.
 std::vector<double> patch_mean_radiance_W_m2_sr(const sky::SkyRadiance& sky,
                                                 const std::vector<sky::SkyPatch>& patches);
+
+// The per-step path: the Perez sky (Perez, Seals & Michalsky 1993, perez_sky.h) integrated
+// over each patch on a fixed grid of kCellsPerSide x kCellsPerSide cells (cell centres, exact
+// projected-solid-angle weights), set up once. The normalisation is the same quadrature summed
+// over all patches, so sum_k L_k P_k = DHI exactly: the sky's light is conserved, and a step
+// costs 145 x 64 radiance evaluations instead of SkyRadiance::perez's 64,800 + 37,120.
+class TregenzaSkyQuadrature {
+ public:
+  static constexpr int kCellsPerSide = 8;
+
+  explicit TregenzaSkyQuadrature(const std::vector<sky::SkyPatch>& patches);
+
+  // L_k of the isotropic sky: DHI / pi.
+  std::vector<double> isotropic(double dhi_W_m2) const;
+  // L_k of the Perez sky. With DHI <= 0 the sky is dark; with the sun at or below the horizon
+  // it falls back to isotropic (as SkyRadiance::perez).
+  std::vector<double> perez(const sky::PerezSkyInput& input) const;
+
+ private:
+  struct Cell {
+    Vec3 direction;
+    double zeta_rad;
+    double weight_sr;  // integral of cos(zeta) d omega over the cell
+  };
+  std::vector<double> projected_sr_;  // P_k
+  std::vector<Cell> cells_;           // kCellsPerSide^2 per patch, patch-major
+};
 
 }  // namespace urbanray::radiation

@@ -5,6 +5,7 @@ urbanray_test(urbanray_radiation_tests
     exchange_solver_test.cpp
     equilibrium_test.cpp
     open_ground_test.cpp
+    sky_patch_radiance_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/viewfactor/view_factor_scenes.cpp
   DEPS urbanray::radiation urbanray::viewfactor urbanray::mesh urbanray::rt urbanray::sky)
 target_include_directories(urbanray_radiation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -1,0 +1,50 @@
+// The per-step Tregenza sky quadrature against the reference (SkyRadiance's finer
+// quadrature), and the conservation it is built for.
+#include "radiation/sky_patch_radiance.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+namespace urbanray::radiation {
+namespace {
+
+TEST(TregenzaSkyQuadrature, ConservesTheDiffuseHorizontalIrradiance) {
+  const auto patches = sky::tregenza_patches();
+  const TregenzaSkyQuadrature quadrature(patches);
+  for (const sky::PerezSkyInput input :
+       {sky::PerezSkyInput{120.0, 700.0, 40.0, 180.0, 212},   // clear
+        sky::PerezSkyInput{300.0, 50.0, 60.0, 250.0, 212},    // overcast
+        sky::PerezSkyInput{90.0, 600.0, 80.0, 95.0, 172}}) {  // low sun
+    const std::vector<double> radiance = quadrature.perez(input);
+    double horizontal_W_m2 = 0.0;
+    for (std::size_t k = 0; k < patches.size(); ++k) {
+      horizontal_W_m2 += radiance[k] * projected_solid_angle_sr(patches[k]);
+    }
+    EXPECT_NEAR(horizontal_W_m2, input.dhi_W_m2, 1e-9 * input.dhi_W_m2);
+
+    // The coarser per-step grid agrees with the reference patch by patch: within 1 % of
+    // the patch's radiance, or 0.1 % of DHI/pi where the radiance is small.
+    const std::vector<double> reference =
+        patch_mean_radiance_W_m2_sr(sky::SkyRadiance::perez(input), patches);
+    for (std::size_t k = 0; k < patches.size(); ++k) {
+      EXPECT_NEAR(radiance[k], reference[k],
+                  0.01 * reference[k] + 1e-3 * input.dhi_W_m2 / std::numbers::pi)
+          << "patch " << k;
+    }
+  }
+}
+
+TEST(TregenzaSkyQuadrature, DarkAndIsotropicSkies) {
+  const auto patches = sky::tregenza_patches();
+  const TregenzaSkyQuadrature quadrature(patches);
+  for (const double value : quadrature.perez({0.0, 0.0, 40.0, 180.0, 212})) EXPECT_EQ(value, 0.0);
+  // Sun below the horizon: isotropic, L = DHI / pi.
+  for (const double value : quadrature.perez({30.0, 0.0, 95.0, 180.0, 212})) {
+    EXPECT_DOUBLE_EQ(value, 30.0 / std::numbers::pi);
+  }
+}
+
+}  // namespace
+}  // namespace urbanray::radiation
