@@ -6,6 +6,8 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <string>
@@ -45,10 +47,16 @@ class RecordingTracer final : public rt::RayTracer {
 
 }  // namespace
 
+// 1 x 1 points and 16 rays per patch unless URBANRAY_BENCH_VF_SAMPLE_GRID_N and
+// URBANRAY_BENCH_VF_RAYS_PER_POINT say otherwise (4 and 64 are a run's defaults).
 viewfactor::ViewFactorSettings bench_view_factor_settings() {
+  const auto from_environment = [](const char* name, int fallback) {
+    const char* text = std::getenv(name);
+    return text != nullptr ? std::max(1, std::atoi(text)) : fallback;
+  };
   viewfactor::ViewFactorSettings settings;
-  settings.sample_grid_n = 1;
-  settings.rays_per_point = 16;
+  settings.sample_grid_n = from_environment("URBANRAY_BENCH_VF_SAMPLE_GRID_N", 1);
+  settings.rays_per_point = from_environment("URBANRAY_BENCH_VF_RAYS_PER_POINT", 16);
   return settings;
 }
 
