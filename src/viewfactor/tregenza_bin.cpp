@@ -6,6 +6,8 @@
 #include <limits>
 #include <numbers>
 
+#include "core/check.h"
+
 namespace urbanray::viewfactor {
 namespace {
 
@@ -83,6 +85,9 @@ double arctan_unit(double t) {
 }  // namespace
 
 std::uint32_t tregenza_patch_of(const Vec3& direction) {
+  // A NaN would pass the clamps below and index past the band table.
+  UR_CHECK(std::isfinite(direction.x) && std::isfinite(direction.y) && std::isfinite(direction.z),
+           "a finite direction");
   constexpr double kDeg = 180.0 / std::numbers::pi;
   const double altitude_deg = std::asin(std::clamp(direction.z, -1.0, 1.0)) * kDeg;
   const auto band = static_cast<std::size_t>(std::clamp(std::floor(altitude_deg / 12.0), 0.0, 7.0));
