@@ -15,28 +15,17 @@ ViewFactors run(const testing::Prepared& p, std::uint64_t seed) {
   return compute_view_factors(*p.mesh, p.elements, *p.tracer, settings, seed);
 }
 
-void expect_identical(const ViewFactors& a, const ViewFactors& b) {
-  EXPECT_EQ(a.sky.sky_view_factor, b.sky.sky_view_factor);
-  EXPECT_EQ(a.sky.sky_view_stderr, b.sky.sky_view_stderr);
-  EXPECT_EQ(a.sky.beyond_domain_fraction, b.sky.beyond_domain_fraction);
-  EXPECT_EQ(a.sky.sky_patch_weights, b.sky.sky_patch_weights);
-  EXPECT_EQ(a.factors.row_start, b.factors.row_start);
-  EXPECT_EQ(a.factors.to_element, b.factors.to_element);
-  EXPECT_EQ(a.factors.factor, b.factors.factor);
-  EXPECT_EQ(a.factors.factor_stderr, b.factors.factor_stderr);
-}
-
 TEST(ViewFactorDeterminism, SameSeedGivesIdenticalResultsForAnyThreadCount) {
   const auto p = testing::prepare(testing::street_canyon(1.0, 2.0, 12.0));
   const ViewFactors reference = run(p, 11);
-  expect_identical(reference, run(p, 11));
+  testing::expect_identical(reference, run(p, 11));
   {
     const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
-    expect_identical(reference, run(p, 11));
+    testing::expect_identical(reference, run(p, 11));
   }
   {
     const tbb::global_control two_threads(tbb::global_control::max_allowed_parallelism, 2);
-    expect_identical(reference, run(p, 11));
+    testing::expect_identical(reference, run(p, 11));
   }
 }
 
@@ -44,7 +33,7 @@ TEST(ViewFactorDeterminism, BatchSizeDoesNotChangeResults) {
   const auto p = testing::prepare(testing::street_canyon(1.0, 2.0, 12.0));
   ViewFactorSettings one_point_batches;
   one_point_batches.rays_per_batch = 1;
-  expect_identical(run(p, 11),
+  testing::expect_identical(run(p, 11),
                    compute_view_factors(*p.mesh, p.elements, *p.tracer, one_point_batches, 11));
 }
 

@@ -71,20 +71,6 @@ ViewFactors serial_view_factors(const mesh::Mesh& mesh, const mesh::ElementTable
   return result;
 }
 
-void expect_identical(const ViewFactors& a, const ViewFactors& b) {
-  EXPECT_EQ(a.rays_traced, b.rays_traced);
-  EXPECT_EQ(a.samples.points_per_element, b.samples.points_per_element);
-  EXPECT_EQ(a.sky.sky_view_factor, b.sky.sky_view_factor);
-  EXPECT_EQ(a.sky.sky_view_stderr, b.sky.sky_view_stderr);
-  EXPECT_EQ(a.sky.beyond_domain_fraction, b.sky.beyond_domain_fraction);
-  EXPECT_EQ(a.sky.beyond_domain_stderr, b.sky.beyond_domain_stderr);
-  EXPECT_EQ(a.sky.sky_patch_weights, b.sky.sky_patch_weights);
-  EXPECT_EQ(a.factors.row_start, b.factors.row_start);
-  EXPECT_EQ(a.factors.to_element, b.factors.to_element);
-  EXPECT_EQ(a.factors.factor, b.factors.factor);
-  EXPECT_EQ(a.factors.factor_stderr, b.factors.factor_stderr);
-}
-
 // Every patch split into two elements of half its area; element_at puts every point in the
 // first, so the second has no points (and must get empty, zero estimates).
 mesh::ElementTable two_elements_per_patch(const mesh::Mesh& mesh) {
@@ -111,7 +97,7 @@ void expect_matches_serial(const testing::Prepared& p, const mesh::ElementTable&
   for (const std::size_t threads : {std::size_t{1}, std::size_t{2}}) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     SCOPED_TRACE(threads);
-    expect_identical(reference, compute_view_factors(*p.mesh, elements, *p.tracer, settings, seed));
+    testing::expect_identical(reference, compute_view_factors(*p.mesh, elements, *p.tracer, settings, seed));
   }
 }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <utility>
 
+#include <gtest/gtest.h>
+
 #include "materials/material_catalog.h"
 #include "rt/ray_tracer_factory.h"
 
@@ -109,6 +111,20 @@ std::vector<std::uint32_t> elements_of_surface(const mesh::Mesh& mesh,
     result.push_back(e.id);
   }
   return result;
+}
+
+void expect_identical(const ViewFactors& a, const ViewFactors& b) {
+  EXPECT_EQ(a.rays_traced, b.rays_traced);
+  EXPECT_EQ(a.samples.points_per_element, b.samples.points_per_element);
+  EXPECT_EQ(a.sky.sky_view_factor, b.sky.sky_view_factor);
+  EXPECT_EQ(a.sky.sky_view_stderr, b.sky.sky_view_stderr);
+  EXPECT_EQ(a.sky.beyond_domain_fraction, b.sky.beyond_domain_fraction);
+  EXPECT_EQ(a.sky.beyond_domain_stderr, b.sky.beyond_domain_stderr);
+  EXPECT_EQ(a.sky.sky_patch_weights, b.sky.sky_patch_weights);
+  EXPECT_EQ(a.factors.row_start, b.factors.row_start);
+  EXPECT_EQ(a.factors.to_element, b.factors.to_element);
+  EXPECT_EQ(a.factors.factor, b.factors.factor);
+  EXPECT_EQ(a.factors.factor_stderr, b.factors.factor_stderr);
 }
 
 }  // namespace urbanray::viewfactor::testing

@@ -36,6 +36,9 @@ scene::Scene perpendicular_unit_squares(double patch_size_m = 1.0);
 scene::Scene street_canyon(double width_m, double height_m, double length_m,
                            double patch_size_m = 1.0);
 
+// Every output of two view-factor computations is equal, bit for bit (GoogleTest expectations).
+void expect_identical(const ViewFactors& a, const ViewFactors& b);
+
 }  // namespace urbanray::viewfactor::testing
 
 namespace urbanray::viewfactor::testing {
@@ -59,5 +62,8 @@ std::vector<std::uint32_t> elements_of_surface(const mesh::Mesh& mesh,
                                                const mesh::ElementTable& elements,
                                                std::uint32_t surface_index, double x_min = -1e30,
                                                double x_max = 1e30);
+
+// Every output of two view-factor computations is equal, bit for bit (GoogleTest expectations).
+void expect_identical(const ViewFactors& a, const ViewFactors& b);
 
 }  // namespace urbanray::viewfactor::testing
