@@ -89,6 +89,9 @@ struct ChunkWork {
   std::vector<std::uint8_t> sky_patches;  // per ray: its Tregenza patch, if it escapes
   std::vector<std::uint32_t> hit_rays;  // the rays of one point that hit a surface
   std::vector<std::uint64_t> hit_keys;  // (element hit << 32) | point, for one element
+  std::vector<std::uint64_t> sorted_keys;   // hit_keys in increasing order
+  std::vector<std::uint32_t> key_counts;    // counting sort's histogram
+  std::vector<std::uint64_t> radix_scratch;  // radix sort's other buffer
   BinSums bins;
 
   std::vector<double> sky, sky_stderr, beyond, beyond_stderr;
@@ -107,6 +110,49 @@ struct ChunkWork {
     factor_stderr.clear();
   }
 };
+
+// work.hit_keys sorted into work.sorted_keys. The keys were pushed point by point, so keys
+// of one hit element already come in increasing order: a stable counting sort by the element
+// alone gives the fully sorted order: one counting pass when the ids hit span little more
+// than their count, else a byte-wise radix sort; a comparison sort for few keys.
+void sort_hit_keys(ChunkWork& work) {
+  const std::vector<std::uint64_t>& keys = work.hit_keys;
+  std::vector<std::uint64_t>& sorted = work.sorted_keys;
+  sorted.resize(keys.size());
+  if (keys.empty()) return;
+  if (keys.size() < 128) {  // few hits: a comparison sort beats clearing histograms
+    std::copy(keys.begin(), keys.end(), sorted.begin());
+    std::sort(sorted.begin(), sorted.end());
+    return;
+  }
+  std::uint64_t low = keys[0] >> 32, high = low;
+  for (const std::uint64_t key : keys) {
+    low = std::min(low, key >> 32);
+    high = std::max(high, key >> 32);
+  }
+  const std::uint64_t range = high - low + 1;
+  std::vector<std::uint32_t>& counts = work.key_counts;
+  if (range <= 4 * keys.size() + 256) {
+    // One counting pass over the elements' offsets from the lowest.
+    counts.assign(static_cast<std::size_t>(range) + 1, 0);
+    for (const std::uint64_t key : keys) ++counts[(key >> 32) - low + 1];
+    for (std::size_t i = 1; i < counts.size(); ++i) counts[i] += counts[i - 1];
+    for (const std::uint64_t key : keys) sorted[counts[(key >> 32) - low]++] = key;
+    return;
+  }
+  // A wide spread: least-significant-digit radix sort of the offsets, a byte a pass, as many
+  // passes as the spread has bytes; each pass is stable, so the whole is.
+  std::vector<std::uint64_t>& from = work.radix_scratch;
+  from.assign(keys.begin(), keys.end());
+  for (int shift = 0; (range - 1) >> shift != 0; shift += 8) {
+    counts.assign(257, 0);
+    for (const std::uint64_t key : from) ++counts[((((key >> 32) - low) >> shift) & 0xff) + 1];
+    for (std::size_t i = 1; i < counts.size(); ++i) counts[i] += counts[i - 1];
+    for (const std::uint64_t key : from) sorted[counts[(((key >> 32) - low) >> shift) & 0xff]++] = key;
+    from.swap(sorted);
+  }
+  from.swap(sorted);  // the last pass's output
+}
 
 class ChunkSampler {
  public:
@@ -262,9 +308,9 @@ class ChunkSampler {
 
     // F_ej: per point the share of its rays that hit j (runs of equal keys), summed over the
     // points in order; sorted by j, so the row comes out sorted.
-    std::sort(work.hit_keys.begin(), work.hit_keys.end());
+    sort_hit_keys(work);
     const std::size_t entries_before = work.to_element.size();
-    const std::vector<std::uint64_t>& keys = work.hit_keys;
+    const std::vector<std::uint64_t>& keys = work.sorted_keys;
     for (std::size_t a = 0; a < keys.size();) {
       const std::uint64_t j = keys[a] >> 32;
       PointSums sums;
