@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- A street canyon in Gothenburg after the thesis' case: height / width 2.1 and
      length / height 3.3. The street is W = 10 m wide between two 21 m high, 10 m deep brick
-     blocks 69.3 m long; its axis runs north-south, so the walls face east and west.
+     blocks 69.3 m long. Its axis is taken north-south (the walls face east and west); the
+     width of 10 m is chosen too, since the ratios are what the case prescribes.
      Three days of summer, 2003-07-30 to 2003-08-01, in local standard time (UTC+1), under the
      synthetic clear sky, so the example runs anywhere. For real weather run
        urbanray run scene.xml --out DIR --epw ../shared/data/weather/SWE_VG_Gothenburg-Landvetter.AP.025260_TMYx.2007-2021.epw
