@@ -5,6 +5,7 @@
 #include <tbb/partitioner.h>
 
 #include <algorithm>
+#include <atomic>
 
 #include "core/check.h"
 #include "viewfactor/large_vector.h"
@@ -32,6 +33,7 @@ SunlitFractions sunlit_fractions(const SamplePoints& samples, const mesh::Elemen
   if (patch_count == 0 || sun_directions.empty()) return result;
   const std::size_t points_per_patch = std::max<std::size_t>(1, points.size() / patch_count);
   const std::size_t patches_per_task = std::max<std::size_t>(1, kPointsPerTask / points_per_patch);
+  std::atomic<std::uint64_t> rays_traced{0};
 
   tbb::parallel_for(
       tbb::blocked_range<std::size_t>(0, patch_count, patches_per_task),
@@ -62,6 +64,7 @@ SunlitFractions sunlit_fractions(const SamplePoints& samples, const mesh::Elemen
           }
           blocked.assign(rays.size(), 0);
           if (!rays.empty()) tracer.occluded(rays, blocked, rt::Coherence::incoherent);
+          rays_traced.fetch_add(rays.size(), std::memory_order_relaxed);
           double* lit = result.fraction.data() + s * result.element_count;
           for (std::size_t k = 0; k < rays.size(); ++k) {
             if (blocked[k] == 0) lit[points[ray_point[k]].element_id] += 1.0;
@@ -73,6 +76,7 @@ SunlitFractions sunlit_fractions(const SamplePoints& samples, const mesh::Elemen
         }
       },
       tbb::simple_partitioner());  // tasks of about kPointsPerTask points, not larger
+  result.rays_traced = rays_traced.load();
   return result;
 }
 

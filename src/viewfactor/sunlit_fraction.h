@@ -19,6 +19,8 @@ struct SunlitFractions {
   std::size_t element_count = 0;
   // Direction-major: fraction of element e lit by sun direction s at [s * element_count + e].
   std::vector<double> fraction;
+  // Shadow rays traced: one per point and sun direction its surface faces.
+  std::uint64_t rays_traced = 0;
 
   double at(std::size_t sun_index, std::uint32_t element) const {
     return fraction[sun_index * element_count + element];

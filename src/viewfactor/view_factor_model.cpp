@@ -43,10 +43,7 @@ void ViewFactorModel::step(simulation::Simulation& simulation,
   const SunlitFractions fractions =
       sunlit_fractions(view_factors_->samples, elements_, simulation.ray_tracer(), sun);
   std::copy(fractions.fraction.begin(), fractions.fraction.end(), lit.begin());
-  // sunlit_fractions traces a ray from every point whose surface faces the sun.
-  for (const SamplePoint& point : view_factors_->samples.points) {
-    if (dot(point.normal, sun[0]) > 0.0) ++shadow_rays_traced_;
-  }
+  shadow_rays_traced_ += fractions.rays_traced;
 }
 
 }  // namespace urbanray::viewfactor
