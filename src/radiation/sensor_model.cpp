@@ -1,9 +1,9 @@
 #include "radiation/sensor_model.h"
 
 #include <algorithm>
-#include <numbers>
 
 #include "core/check.h"
+#include "radiation/sky_patch_radiance.h"
 #include "viewfactor/view_factors.h"
 
 namespace urbanray::radiation {
@@ -41,15 +41,11 @@ SensorModel::Received SensorModel::received(const viewfactor::PointView& view, c
   const ShortwaveSky& sw = shortwave_.sky();
   const LongwaveSky& lw = longwave_.sky();
   Received in;
-  double binned = 0.0;
-  double weighted_radiance = 0.0;
-  for (std::size_t k = 0; k < view.sky_patch_weights.size(); ++k) {
-    binned += view.sky_patch_weights[k];
-    weighted_radiance += view.sky_patch_weights[k] * sw.patch_radiance_W_m2_sr[k];
-  }
-  in.shortwave_W_m2 = std::numbers::pi * weighted_radiance +
-                      std::max(0.0, view.sky_view_factor - binned) * sw.dhi_W_m2 +
-                      view.beyond_domain_fraction * sw.beyond_domain_radiosity_W_m2;
+  in.shortwave_W_m2 =
+      diffuse_sky_irradiance_W_m2(std::span<const double>(view.sky_patch_weights),
+                                  view.sky_view_factor,
+                                  std::span<const double>(sw.patch_radiance_W_m2_sr), sw.dhi_W_m2) +
+      view.beyond_domain_fraction * sw.beyond_domain_radiosity_W_m2;
   if (sun_visible) in.shortwave_W_m2 += sw.dni_W_m2 * std::max(0.0, dot(normal, sw.sun_direction));
   in.longwave_W_m2 = view.sky_view_factor * lw.sky_longwave_W_m2 +
                      view.beyond_domain_fraction * lw.beyond_domain_exitance_W_m2;

@@ -1,12 +1,12 @@
 #include "radiation/shortwave.h"
 
 #include <algorithm>
-#include <numbers>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "core/check.h"
+#include "radiation/sky_patch_radiance.h"
 #include "viewfactor/tregenza_bin.h"
 
 namespace urbanray::radiation {
@@ -40,15 +40,9 @@ ExchangeResult ShortwaveSolver::solve(const ShortwaveSky& sky,
     for (std::size_t i = range.begin(); i != range.end(); ++i) {
       const double cos_incidence = std::max(0.0, dot(surfaces.normal[i], sky.sun_direction));
       fields.direct_W_m2[i] = sky.dni_W_m2 * cos_incidence * sunlit_fraction[i];
-      const std::span<const float> weights = sky_view.patch_weights(static_cast<std::uint32_t>(i));
-      double binned = 0.0;
-      double weighted_radiance = 0.0;
-      for (std::size_t k = 0; k < weights.size(); ++k) {
-        binned += weights[k];
-        weighted_radiance += weights[k] * sky.patch_radiance_W_m2_sr[k];
-      }
-      const double unbinned = std::max(0.0, sky_view.sky_view_factor[i] - binned);
-      fields.diffuse_W_m2[i] = std::numbers::pi * weighted_radiance + unbinned * sky.dhi_W_m2;
+      fields.diffuse_W_m2[i] = diffuse_sky_irradiance_W_m2(
+          sky_view.patch_weights(static_cast<std::uint32_t>(i)), sky_view.sky_view_factor[i],
+          std::span<const double>(sky.patch_radiance_W_m2_sr), sky.dhi_W_m2);
       external_W_m2_[i] = fields.direct_W_m2[i] + fields.diffuse_W_m2[i] +
                           sky_view.beyond_domain_fraction[i] * sky.beyond_domain_radiosity_W_m2;
     }

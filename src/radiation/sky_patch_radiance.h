@@ -10,6 +10,9 @@
 // solid angle. The isotropic sky gives L_k = DHI / pi exactly.
 #pragma once
 
+#include <algorithm>
+#include <numbers>
+#include <span>
 #include <vector>
 
 #include "core/vec.h"
@@ -19,6 +22,23 @@ namespace urbanray::radiation {
 
 // Projected solid angle (integral of cos zenith d omega) of a sky patch, sr.
 double projected_solid_angle_sr(const sky::SkyPatch& patch);
+
+// The diffuse sky irradiance on a plane whose cosine-weighted rays escaped through the
+// Tregenza patches with shares `weights` (w_k): pi sum_k w_k L_k, plus DHI times any share of
+// the sky view that was not binned (rays below the horizon counted as sky).
+template <typename Weight>
+double diffuse_sky_irradiance_W_m2(std::span<const Weight> weights, double sky_view_factor,
+                                   std::span<const double> patch_radiance_W_m2_sr,
+                                   double dhi_W_m2) {
+  double binned = 0.0;
+  double weighted_radiance = 0.0;
+  for (std::size_t k = 0; k < weights.size(); ++k) {
+    binned += weights[k];
+    weighted_radiance += weights[k] * patch_radiance_W_m2_sr[k];
+  }
+  return std::numbers::pi * weighted_radiance +
+         std::max(0.0, sky_view_factor - binned) * dhi_W_m2;
+}
 
 // L_k for every patch, W m-2 sr-1, in the order of `patches`, from a sky radiance
 // distribution (SkyRadiance::patch_shares: 16 x 16 cells per patch, normalised on its own
