@@ -10,6 +10,7 @@
 #include "apps/urbanray/backend_option.h"
 #include "apps/urbanray/command.h"
 #include "apps/urbanray/output_path.h"
+#include "apps/urbanray/view_factor_settings.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
 #include "mesh/element.h"
@@ -52,12 +53,10 @@ void add_viewfactors_command(CLI::App& app, CommandAction& action) {
       const auto mesh = mesh::build_mesh(scene);
       const auto elements = mesh::one_element_per_patch(mesh);
       const auto tracer = rt::make_ray_tracer(options->backend, mesh);
-      viewfactor::ViewFactorSettings settings;
-      settings.sample_grid_n = options->sample_grid_n.value_or(scene.physics.sample_grid_n);
-      settings.rays_per_point = options->rays_per_point.value_or(scene.physics.rays_per_point);
-      if (scene.physics.below_horizon == scene::BelowHorizonMiss::sky) {
-        settings.below_horizon_miss = viewfactor::BelowHorizonMiss::sky;
-      }
+      scene::PhysicsSettings physics = scene.physics;
+      if (options->sample_grid_n) physics.sample_grid_n = *options->sample_grid_n;
+      if (options->rays_per_point) physics.rays_per_point = *options->rays_per_point;
+      const viewfactor::ViewFactorSettings settings = view_factor_settings_from(physics);
       const auto view_factors =
           viewfactor::compute_view_factors(mesh, elements, *tracer, settings, scene.settings.seed);
       // Everything that can fail on the input has run: only now touch the output folder.

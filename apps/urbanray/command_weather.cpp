@@ -36,10 +36,8 @@ void add_weather_command(CLI::App& app, CommandAction& action) {
                              (!scene.period ? "a <time start=... end=... step_min=...> element"
                                             : "a <weather epw=...|umep=...|clear_sky=\"true\"> element"));
       }
-      const sky::Site site{scene.location.latitude_deg, scene.location.longitude_deg,
-                           scene.location.utc_offset_h, scene.location.elevation_m};
       std::vector<std::string> warnings;
-      const auto steps = sky::compute_forcing(site, *scene.period, *scene.weather, &warnings);
+      const auto steps = sky::compute_forcing(scene.location.site(), *scene.period, *scene.weather, &warnings);
       for (const auto& warning : warnings) std::cerr << "urbanray: warning: " << warning << "\n";
       const std::string csv = output::forcing_table_csv(steps);
       if (options->csv_path.empty()) {

@@ -26,11 +26,7 @@ std::vector<sky::ForcingStep> with_spin_up(const std::vector<sky::ForcingStep>& 
 
 RunOptions run_options_from(const scene::PhysicsSettings& physics) {
   RunOptions options;
-  options.view_factors.sample_grid_n = physics.sample_grid_n;
-  options.view_factors.rays_per_point = physics.rays_per_point;
-  options.view_factors.below_horizon_miss = physics.below_horizon == scene::BelowHorizonMiss::sky
-                                                ? viewfactor::BelowHorizonMiss::sky
-                                                : viewfactor::BelowHorizonMiss::ground_beyond_domain;
+  options.view_factors = view_factor_settings_from(physics);
   options.sensor_rays = physics.sensor_rays;
   options.sky = physics.sky == scene::DiffuseSky::isotropic ? radiation::DiffuseSkyModel::isotropic
                                                             : radiation::DiffuseSkyModel::perez;
@@ -78,11 +74,9 @@ RunPipeline::RunPipeline(scene::Scene scene, const RunOptions& options)
   surfaces_ = radiation::element_surfaces(mesh_, elements_);
 
   // Step 2: the forcing of every step, with the spin-up days in front.
-  const sky::Site site{scene_.location.latitude_deg, scene_.location.longitude_deg,
-                       scene_.location.utc_offset_h, scene_.location.elevation_m};
   const sky::WeatherSource& weather = options_.weather ? *options_.weather : *scene_.weather;
   const std::vector<sky::ForcingStep> period =
-      sky::compute_forcing(site, *scene_.period, weather, &warnings_);
+      sky::compute_forcing(scene_.location.site(), *scene_.period, weather, &warnings_);
   const double step_s = scene_.period->step_min * 60.0;
   const auto steps_per_day = static_cast<std::size_t>(std::llround(86400.0 / step_s));
   const std::size_t first_day_steps = std::min(period.size(), std::max<std::size_t>(1, steps_per_day));

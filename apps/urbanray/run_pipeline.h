@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "apps/urbanray/field_recorder.h"
+#include "apps/urbanray/view_factor_settings.h"
 #include "energy/energy_balance_model.h"
 #include "mesh/element.h"
 #include "mesh/mesh.h"

@@ -13,6 +13,7 @@
 #include "core/file_location.h"
 #include "core/vec.h"
 #include "materials/material_catalog.h"
+#include "sky/forcing.h"
 #include "sky/simulation_period.h"
 #include "sky/weather_source.h"
 
@@ -23,6 +24,9 @@ struct Location {
   double longitude_deg = 0.0;  // east positive
   double utc_offset_h = 0.0;   // local standard time = UTC + utc_offset_h
   double elevation_m = 0.0;    // above sea level
+
+  // The site the sun and weather are computed for.
+  sky::Site site() const { return {latitude_deg, longitude_deg, utc_offset_h, elevation_m}; }
 };
 
 struct Settings {
