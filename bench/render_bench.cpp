@@ -32,6 +32,7 @@
 
 #include "materials/building_type_registry.h"
 #include "mesh/element.h"
+#include "mesh/merged_primitives.h"
 #include "mesh/mesh.h"
 #include "render/renderer.h"
 #include "rt/ray_tracer_factory.h"
@@ -89,7 +90,9 @@ class CountingRayTracer final : public rt::RayTracer {
 struct City {
   scene::Scene scene;
   mesh::Mesh mesh;
-  std::unique_ptr<rt::RayTracer> tracer;
+  std::unique_ptr<rt::RayTracer> tracer;         // over the mesh's own primitives
+  std::unique_ptr<rt::RayTracer> merged_tracer;  // over the merged ones, as urbanray render's
+  std::size_t merged_primitives = 0;
   mesh::ElementTable elements;
   std::vector<double> element_values;  // per element: the height of its patch's centre
 };
@@ -123,6 +126,8 @@ const City& city(std::size_t building_count) {
     assign_types(c->scene);
     c->mesh = mesh::build_mesh(c->scene);
     c->tracer = rt::make_ray_tracer(rt::default_backend(), c->mesh);
+    c->merged_tracer = rt::make_ray_tracer(rt::default_backend(), c->mesh, rt::PrimitiveSet::merged);
+    c->merged_primitives = mesh::merge_primitives(c->mesh).primitives.size();
     c->elements = mesh::one_element_per_patch(c->mesh);
     c->element_values.reserve(c->elements.elements.size());
     for (const mesh::Element& element : c->elements.elements) {
@@ -173,14 +178,16 @@ void time_frames(benchmark::State& state, const std::string& mode, CountingRayTr
   state.counters["Mrays_per_s"] = benchmark::Counter(rays * 1e-6, benchmark::Counter::kIsRate);
   state.counters["hit_share"] = hit_share;
   state.counters["shadow_rays"] = static_cast<double>(counter.occlusion_tested()) / frames;
-  state.counters["patches"] =
-      static_cast<double>(city(static_cast<std::size_t>(state.range(2))).mesh.patches.size());
+  const City& c = city(static_cast<std::size_t>(state.range(2)));
+  state.counters["patches"] = static_cast<double>(c.mesh.patches.size());
+  state.counters["primitives"] =
+      static_cast<double>(state.range(3) != 0 ? c.merged_primitives : c.mesh.primitives.size());
   keep_image(state, mode, image);
 }
 
 void BM_Render_Visual(benchmark::State& state) {
   const City& c = city(static_cast<std::size_t>(state.range(2)));
-  CountingRayTracer counter(*c.tracer);
+  CountingRayTracer counter(state.range(3) != 0 ? *c.merged_tracer : *c.tracer);
   const render::Renderer renderer(c.mesh, counter);
   const render::Camera camera =
       camera_over(c, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
@@ -193,7 +200,7 @@ void BM_Render_Visual(benchmark::State& state) {
 
 void BM_Render_Field(benchmark::State& state) {
   const City& c = city(static_cast<std::size_t>(state.range(2)));
-  CountingRayTracer counter(*c.tracer);
+  CountingRayTracer counter(state.range(3) != 0 ? *c.merged_tracer : *c.tracer);
   const render::Renderer renderer(c.mesh, counter);
   const render::Camera camera =
       camera_over(c, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
@@ -207,10 +214,10 @@ void BM_Render_Field(benchmark::State& state) {
 }
 
 void add(const char* name, void (*function)(benchmark::State&), long width, long height,
-         long building_count) {
+         long building_count, long merged = 1) {
   benchmark::RegisterBenchmark(name, function)
-      ->Args({width, height, building_count})
-      ->ArgNames({"w", "h", "buildings"})
+      ->Args({width, height, building_count, merged})
+      ->ArgNames({"w", "h", "buildings", "merged"})
       ->UseRealTime()
       ->MeasureProcessCPUTime()
       // With --benchmark_repetitions: the least time, the one least disturbed by other load.
@@ -234,6 +241,9 @@ int main(int argc, char** argv) {
   // The goal first: 1280 x 720 of 1,000 buildings, visual and false colour.
   add("Render_Visual", BM_Render_Visual, 1280, 720, 1000);
   add("Render_Field", BM_Render_Field, 1280, 720, 1000);
+  // The same over the mesh's own primitives (615k quads instead of the merged 12k).
+  add("Render_Visual", BM_Render_Visual, 1280, 720, 1000, 0);
+  add("Render_Field", BM_Render_Field, 1280, 720, 1000, 0);
   // Image size, 1,000 buildings.
   for (const auto& [w, h] : {std::pair{320L, 180L}, {640L, 360L}, {1920L, 1080L}}) {
     add("Render_Visual", BM_Render_Visual, w, h, 1000);

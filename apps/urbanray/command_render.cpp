@@ -226,7 +226,7 @@ void add_render_command(CLI::App& app, CommandAction& action) {
       if (period_range) range = inputs->field_range(mode, material_detail);
 
       // Step 3: the picture.
-      const render::Renderer renderer(inputs->mesh(), inputs->tracer());
+      const render::Renderer renderer(inputs->mesh(), inputs->render_tracer());
       materials::Image image;
       std::string what = std::string(to_string(mode));
       if (picture_time && mode != render::RenderMode::sky_view) {

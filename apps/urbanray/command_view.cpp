@@ -97,7 +97,7 @@ void add_view_command(CLI::App& app, CommandAction& action) {
       if (!inputs->steps().empty()) view.step = static_cast<int>(default_step(inputs->step_times(), location));
 
       // Step 3: the window.
-      const render::Renderer renderer(inputs->mesh(), inputs->tracer());
+      const render::Renderer renderer(inputs->mesh(), inputs->render_tracer());
       viewer::ViewerSession session(renderer, source, camera, view, options->max_samples);
       viewer::WindowOptions window{.width = camera.width,
                                    .height = camera.height,

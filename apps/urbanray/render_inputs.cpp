@@ -135,6 +135,7 @@ std::unique_ptr<RenderInputs> RenderInputs::with_own_geometry(scene::Scene scene
   inputs->mesh_ = &own.mesh;
   inputs->elements_ = &own.elements;
   inputs->tracer_ = own.tracer.get();
+  inputs->render_tracer_ = rt::make_ray_tracer(backend, own.mesh, rt::PrimitiveSet::merged);
   inputs->material_detail_ = material_detail;
   if (material_detail) inputs->patch_elements_ = mesh::one_element_per_patch(own.mesh);
   inputs->sky_view_settings_ = view_factor_settings_from(own.scene.physics);
@@ -297,6 +298,7 @@ std::unique_ptr<RenderInputs> RenderInputs::simulate(
   inputs->mesh_ = &pipeline.mesh();
   inputs->elements_ = &pipeline.elements();
   inputs->tracer_ = &pipeline.tracer();
+  inputs->render_tracer_ = rt::make_ray_tracer(options.backend, pipeline.mesh(), rt::PrimitiveSet::merged);
   inputs->material_detail_ = options.material_detail;
   if (options.material_detail)
     inputs->patch_elements_ = mesh::one_element_per_patch(pipeline.mesh());

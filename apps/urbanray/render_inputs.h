@@ -16,7 +16,7 @@
 //   auto inputs = RenderInputs::from_run(scene::load_scene(path), run_dir, backend);
 //   const std::size_t k = default_step(inputs->step_times(), inputs->scene().location);
 //   const FieldValues field = inputs->field(render::RenderMode::temperature, k, /*material_detail=*/true);
-//   render::Renderer renderer(inputs->mesh(), inputs->tracer());
+//   render::Renderer renderer(inputs->mesh(), inputs->render_tracer());
 //   renderer.render_field(camera, field.values, *field.elements, {.label = field.label, ...});
 //
 // Material detail: elements() is the physics' table (one element per material of a patch's
@@ -116,7 +116,11 @@ class RenderInputs {
 
   const scene::Scene& scene() const { return *scene_; }
   const mesh::Mesh& mesh() const { return *mesh_; }
+  // The physics' ray tracer, over the mesh's own primitives.
   const rt::RayTracer& tracer() const { return *tracer_; }
+  // The renderer's: the same backend over the merged primitives (rt/traced_geometry.h),
+  // which hit the same patches with a BVH some 50 times smaller.
+  const rt::RayTracer& render_tracer() const { return *render_tracer_; }
   // Whether elements() splits patches by material (the run's, or the simulation's choice).
   bool material_detail() const { return material_detail_; }
   const mesh::ElementTable& elements() const { return *elements_; }
@@ -164,6 +168,8 @@ class RenderInputs {
   const mesh::Mesh* mesh_ = nullptr;
   const mesh::ElementTable* elements_ = nullptr;
   const rt::RayTracer* tracer_ = nullptr;
+  // After the owners above: destroyed before the mesh it refers to.
+  std::unique_ptr<rt::RayTracer> render_tracer_;
   bool material_detail_ = false;
   mesh::ElementTable patch_elements_;  // one per patch, when elements_ has detail
   std::vector<std::string> warnings_;

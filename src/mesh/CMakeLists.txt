@@ -9,6 +9,7 @@ urbanray_module(mesh
     face_patcher.cpp
     mesh.cpp
     element.cpp
+    merged_primitives.cpp
   PUBLIC_DEPS urbanray::core urbanray::materials
   PRIVATE_DEPS TBB::tbb
 )

@@ -3,6 +3,7 @@
 # backends were built (URBANRAY_WITH_EMBREE).
 set(urbanray_rt_sources
   hit_mapping.cpp
+  traced_geometry.cpp
   brute_force_ray_tracer.cpp
   ray_tracer_factory.cpp
 )

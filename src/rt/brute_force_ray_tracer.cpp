@@ -35,16 +35,19 @@ std::optional<double> moller_trumbore(const Vec3& origin, const Vec3& direction,
 
 }  // namespace
 
-BruteForceRayTracer::BruteForceRayTracer(const mesh::Mesh& mesh) : mapper_(mesh) {
+BruteForceRayTracer::BruteForceRayTracer(const mesh::Mesh& mesh, PrimitiveSet set)
+    : geometry_(mesh, set) {
+  const std::span<const Vec3f> vertices = geometry_.vertices();
+  const std::span<const std::array<std::uint32_t, 4>> primitives = geometry_.primitives();
   const auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c,
                        std::uint32_t primitive_id) {
-    const Vec3 corner = to_double(mesh.vertices[a]);
-    triangles_.push_back({corner, to_double(mesh.vertices[b]) - corner,
-                          to_double(mesh.vertices[c]) - corner, primitive_id});
+    const Vec3 corner = to_double(vertices[a]);
+    triangles_.push_back({corner, to_double(vertices[b]) - corner,
+                          to_double(vertices[c]) - corner, primitive_id});
   };
-  triangles_.reserve(2 * mesh.primitives.size());
-  for (std::size_t i = 0; i < mesh.primitives.size(); ++i) {
-    const auto& [v0, v1, v2, v3] = mesh.primitives[i];
+  triangles_.reserve(2 * primitives.size());
+  for (std::size_t i = 0; i < primitives.size(); ++i) {
+    const auto& [v0, v1, v2, v3] = primitives[i];
     const auto primitive_id = static_cast<std::uint32_t>(i);
     // Embree's split of a quad (rtcore docs, RTC_GEOMETRY_TYPE_QUAD): triangles (v0, v1, v3)
     // and (v2, v3, v1); a quad with v2 == v3 is the triangle (v0, v1, v2).
@@ -73,7 +76,7 @@ Hit BruteForceRayTracer::closest_hit(const Ray& ray) const {
     }
   }
   if (!best_primitive) return Hit{};
-  return mapper_.map(ray, *best_primitive, static_cast<float>(best_t));
+  return geometry_.mapper().map(ray, *best_primitive, static_cast<float>(best_t));
 }
 
 bool BruteForceRayTracer::any_hit(const Ray& ray) const {

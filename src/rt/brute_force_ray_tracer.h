@@ -9,15 +9,16 @@
 
 #include "core/vec.h"
 #include "mesh/mesh.h"
-#include "rt/hit_mapping.h"
 #include "rt/ray_tracer.h"
+#include "rt/traced_geometry.h"
 
 namespace urbanray::rt {
 
 class BruteForceRayTracer final : public RayTracer {
  public:
-  // The mesh must outlive the tracer.
-  explicit BruteForceRayTracer(const mesh::Mesh& mesh);
+  // Over the mesh's primitives or its merged ones (rt/traced_geometry.h); the mesh must
+  // outlive the tracer.
+  explicit BruteForceRayTracer(const mesh::Mesh& mesh, PrimitiveSet set = PrimitiveSet::patches);
 
   std::string_view backend_name() const override { return "brute_force"; }
 
@@ -41,7 +42,7 @@ class BruteForceRayTracer final : public RayTracer {
   Hit closest_hit(const Ray& ray) const;
   bool any_hit(const Ray& ray) const;
 
-  HitMapper mapper_;
+  TracedGeometry geometry_;
   std::vector<Triangle> triangles_;  // in primitive order
 };
 

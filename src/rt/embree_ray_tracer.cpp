@@ -159,26 +159,28 @@ void for_each_packet(std::size_t ray_count, const TracePacket& trace) {
 
 }  // namespace
 
-EmbreeRayTracer::EmbreeRayTracer(const mesh::Mesh& mesh) : mapper_(mesh) {
+EmbreeRayTracer::EmbreeRayTracer(const mesh::Mesh& mesh, PrimitiveSet set)
+    : geometry_(mesh, set), mapper_(geometry_.mapper()) {
+  const std::span<const Vec3f> mesh_vertices = geometry_.vertices();
+  const std::span<const std::array<std::uint32_t, 4>> primitives = geometry_.primitives();
   scene_.reset(rtcNewScene(device_.handle()));
   // MEDIUM quality and no scene flags: the fastest choice for these scenes
   // (embree-ceiling.md).
   rtcSetSceneBuildQuality(scene_.get(), RTC_BUILD_QUALITY_MEDIUM);
-  if (!mesh.primitives.empty()) {
+  if (!primitives.empty()) {
     const GeometryHandle geometry(rtcNewGeometry(device_.handle(), RTC_GEOMETRY_TYPE_QUAD));
     rtcSetGeometryBuildQuality(geometry.get(), RTC_BUILD_QUALITY_MEDIUM);
     // Embree may read each vertex with a 16-byte load, i.e. 4 bytes past the last one;
     // buffers it allocates itself are padded for that, so the vertices are copied there.
     void* vertices =
         rtcSetNewGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                sizeof(Vec3f), mesh.vertices.size());
-    std::memcpy(vertices, mesh.vertices.data(), mesh.vertices.size() * sizeof(Vec3f));
-    // Index buffers have no padding rule: Embree reads the mesh's primitives in place.
+                                sizeof(Vec3f), mesh_vertices.size());
+    std::memcpy(vertices, mesh_vertices.data(), mesh_vertices.size() * sizeof(Vec3f));
+    // Index buffers have no padding rule: Embree reads the primitives in place.
     rtcSetSharedGeometryBuffer(geometry.get(), RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4,
-                               mesh.primitives.data(), 0, sizeof(mesh.primitives[0]),
-                               mesh.primitives.size());
+                               primitives.data(), 0, sizeof(primitives[0]), primitives.size());
     rtcCommitGeometry(geometry.get());
-    // The one geometry, so geomID 0 and Embree's primID is the mesh's primitive id.
+    // The one geometry, so geomID 0 and Embree's primID is the primitive's index.
     rtcAttachGeometryByID(scene_.get(), geometry.get(), 0);
   }
   rtcCommitScene(scene_.get());

@@ -18,16 +18,17 @@
 
 #include "mesh/mesh.h"
 #include "rt/embree_device.h"
-#include "rt/hit_mapping.h"
 #include "rt/ray_tracer.h"
+#include "rt/traced_geometry.h"
 
 namespace urbanray::rt {
 
 class EmbreeRayTracer final : public RayTracer {
  public:
-  // Builds the BVH over the mesh, which must outlive the tracer (Embree reads its index
-  // buffer in place). Embree errors throw std::runtime_error.
-  explicit EmbreeRayTracer(const mesh::Mesh& mesh);
+  // Builds the BVH over the mesh's primitives or its merged ones (rt/traced_geometry.h); the
+  // mesh must outlive the tracer (Embree reads the index buffer in place). Embree errors
+  // throw std::runtime_error.
+  explicit EmbreeRayTracer(const mesh::Mesh& mesh, PrimitiveSet set = PrimitiveSet::patches);
 
   std::string_view backend_name() const override { return "embree"; }
 
@@ -43,7 +44,8 @@ class EmbreeRayTracer final : public RayTracer {
 
   EmbreeDevice device_;
   std::unique_ptr<std::remove_pointer_t<RTCScene>, SceneRelease> scene_;
-  HitMapper mapper_;
+  TracedGeometry geometry_;
+  const HitMapper& mapper_;  // geometry_'s
 };
 
 }  // namespace urbanray::rt

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "mesh/merged_primitives.h"
 #include "mesh/mesh.h"
 #include "rt/ray.h"
 
@@ -18,9 +19,14 @@ class HitMapper {
   // (aborting on failure) that every primitive's vertices and patch, and every patch's face,
   // exist.
   explicit HitMapper(const mesh::Mesh& mesh);
+  // The hits of the merged primitives of the mesh (mesh/merged_primitives.h): a kept
+  // primitive's patch is known, a merged rectangle's is found from face_uv_m (patch_at).
+  // Copies the rectangles; checks the primitives' vertices, targets and faces.
+  HitMapper(const mesh::Mesh& mesh, const mesh::MergedPrimitives& merged);
 
   // The Hit of a ray (origin, direction) on primitive `primitive_id` at ray parameter `t`:
-  //   patch_id = mesh.primitive_patch[primitive_id], primitive_id, distance = t,
+  //   patch_id = mesh.primitive_patch[primitive_id] (or the merged rectangle's patch at
+  //   face_uv_m), primitive_id, distance = t,
   //   face_uv_m = face.frame.to_face(origin + t * direction), evaluated in double,
   //   front = dot(direction, face normal) < 0 (the ray arrived from the normal side).
   // Written field by field into `hit`: the fast path for batches, inline because it runs
@@ -31,10 +37,14 @@ class HitMapper {
     const mesh::FaceFrame& frame = frames_[target.face_id];
     const Vec3 d = to_double(direction);
     const Vec3 point = to_double(origin) + d * static_cast<double>(t);
-    hit.patch_id = target.patch_id;
+    hit.face_uv_m = frame.to_face(point);
+    // Never taken for a mesh's own primitives, so predicted.
+    hit.patch_id = target.patch_id < mesh::MergedPrimitives::kRectangleTarget
+                       ? target.patch_id
+                       : rectangles_.patch_at(target.patch_id - mesh::MergedPrimitives::kRectangleTarget,
+                                              hit.face_uv_m);
     hit.primitive_id = primitive_id;
     hit.distance = t;
-    hit.face_uv_m = frame.to_face(point);
     hit.front = dot(d, frame.normal) < 0.0;
   }
   Hit map(const Ray& ray, std::uint32_t primitive_id, float t) const {
@@ -58,12 +68,14 @@ class HitMapper {
 
  private:
   struct Target {
-    std::uint32_t patch_id;
+    std::uint32_t patch_id;  // or kRectangleTarget + a rectangle of rectangles_
     std::uint32_t face_id;
   };
 
   std::vector<Target> targets_;          // per primitive
   std::vector<mesh::FaceFrame> frames_;  // per face
+  // The merged rectangles and their rows' patches (no primitives: those the backend holds).
+  mesh::MergedPrimitives rectangles_;
 };
 
 }  // namespace urbanray::rt

@@ -31,11 +31,12 @@ std::vector<std::string> built_backends() {
 
 std::string default_backend() { return built_backends().front(); }
 
-std::unique_ptr<RayTracer> make_ray_tracer(std::string_view backend, const mesh::Mesh& mesh) {
+std::unique_ptr<RayTracer> make_ray_tracer(std::string_view backend, const mesh::Mesh& mesh,
+                                           PrimitiveSet set) {
 #ifdef URBANRAY_WITH_EMBREE
-  if (backend == "embree") return std::make_unique<EmbreeRayTracer>(mesh);
+  if (backend == "embree") return std::make_unique<EmbreeRayTracer>(mesh, set);
 #endif
-  if (backend == "brute_force") return std::make_unique<BruteForceRayTracer>(mesh);
+  if (backend == "brute_force") return std::make_unique<BruteForceRayTracer>(mesh, set);
   throw InputError("unknown ray-tracing backend '" + std::string(backend) +
                    "'; built: " + joined(built_backends()));
 }

@@ -9,6 +9,7 @@
 
 #include "mesh/mesh.h"
 #include "rt/ray_tracer.h"
+#include "rt/traced_geometry.h"
 
 namespace urbanray::rt {
 
@@ -16,8 +17,10 @@ namespace urbanray::rt {
 std::vector<std::string> built_backends();
 std::string default_backend();
 
-// The backend of that name over the mesh (which must outlive it). An unknown or unbuilt name
-// throws InputError listing the backends that were built.
-std::unique_ptr<RayTracer> make_ray_tracer(std::string_view backend, const mesh::Mesh& mesh);
+// The backend of that name over the mesh (which must outlive it): over its own primitives, or
+// its merged ones (rt/traced_geometry.h; the same hits' patches, a smaller BVH). An unknown
+// or unbuilt name throws InputError listing the backends that were built.
+std::unique_ptr<RayTracer> make_ray_tracer(std::string_view backend, const mesh::Mesh& mesh,
+                                           PrimitiveSet set = PrimitiveSet::patches);
 
 }  // namespace urbanray::rt

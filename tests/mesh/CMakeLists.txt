@@ -12,5 +12,6 @@ urbanray_test(urbanray_mesh_tests
     primitive_test.cpp
     random_footprint_test.cpp
     detailed_elements_test.cpp
-  DEPS urbanray::mesh urbanray::materials urbanray::core TBB::tbb)
+    merged_primitives_test.cpp
+  DEPS urbanray::mesh urbanray::materials urbanray::core urbanray_test_support TBB::tbb)
 target_include_directories(urbanray_mesh_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

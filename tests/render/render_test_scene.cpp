@@ -52,6 +52,7 @@ std::unique_ptr<BoxScene> make_box_scene() {
     }
   }
   box.tracer = rt::make_ray_tracer(rt::default_backend(), box.mesh);
+  box.merged_tracer = rt::make_ray_tracer(rt::default_backend(), box.mesh, rt::PrimitiveSet::merged);
   return owner;
 }
 

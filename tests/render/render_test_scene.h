@@ -31,7 +31,8 @@ const materials::BuildingType& test_building_type();
 struct BoxScene {
   scene::Scene scene;
   mesh::Mesh mesh;
-  std::unique_ptr<rt::RayTracer> tracer;  // the default backend
+  std::unique_ptr<rt::RayTracer> tracer;         // the default backend
+  std::unique_ptr<rt::RayTracer> merged_tracer;  // the same over the merged primitives
 };
 
 // The box with corner (0, 0), the ground [-30, 40]^2, 2 m patches, its walls windowed by
