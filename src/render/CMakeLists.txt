@@ -10,6 +10,7 @@ urbanray_module(render
     bitmap_font.cpp
     colour_bar.cpp
     visual_settings.cpp
+    mip_texture.cpp
     surface_appearance.cpp
     camera_samples.cpp
     renderer.cpp

@@ -37,6 +37,7 @@ struct BatchScratch {
   std::vector<float> weight;                 // per sample
   std::vector<float> light;                  // per sample
   std::vector<LinearRgb> colour;             // per sample
+  std::vector<float> footprint;              // per sample
   std::vector<LinearRgb> sums;               // per sample, over the row's samples
 };
 

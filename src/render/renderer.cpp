@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -112,6 +113,21 @@ LinearRgb field_colour(const FieldSample& s, std::span<const double> element_val
   return colour_map_linear(map, t) * s.shade;
 }
 
+// A camera ray's footprint on the surface it hits, for the texture's mip level: the ray cone
+// of Akenine-Moller et al., "Texture Level of Detail Strategies for Real-Time Ray Tracing"
+// (Ray Tracing Gems, 2019, ch. 20): the cone's width at distance t is t times the spread
+// angle of a pixel (2 tan(fov / 2) / height radians, a sample's share of it with k^2 samples
+// per pixel: divided by k), and on a surface at angle theta to the ray it stretches by
+// 1 / |cos theta| (their eq. 34 without the triangle's texel density, which the texture
+// gives: mip_texture.h). The stretch is capped at kMaxFootprintStretch: grazing hits read the
+// texture's smallest levels either way.
+constexpr float kMaxFootprintStretch = 1000.0f;
+
+float sample_spread(const Camera& camera, int samples_per_pixel) {
+  const double pixel = 2.0 * std::tan(0.5 * camera.fov_deg * std::numbers::pi / 180.0) / camera.height;
+  return static_cast<float>(pixel / std::sqrt(static_cast<double>(samples_per_pixel)));
+}
+
 // What the visual shading of every batch shares: the scene and the settings' derived values.
 struct VisualShading {
   const mesh::Mesh& geometry;
@@ -122,13 +138,15 @@ struct VisualShading {
   Vec3 sun;     // unit, toward the sun (by day)
   Vec3f sun_f;  // the same in float, the shadow rays' direction
   float sun_scale = 0.0f, ambient = 0.0f, exposure = 0.0f;
+  float spread = 0.0f;  // radians, a sample's ray cone (sample_spread)
 
   VisualShading(const mesh::Mesh& m, const rt::RayTracer& t, const SurfaceAppearance& a,
-                const VisualSettings& s)
+                const VisualSettings& s, const Camera& camera)
       : geometry(m), tracer(t), appearance(a), settings(s), day(s.sun_direction.z > 0.0),
         sun(day ? normalize(s.sun_direction) : Vec3{0.0, 0.0, 1.0}), sun_f(to_float(sun)),
         sun_scale(static_cast<float>(s.sun_irradiance_scale)),
-        ambient(static_cast<float>(s.sky_ambient)), exposure(static_cast<float>(s.exposure)) {}
+        ambient(static_cast<float>(s.sky_ambient)), exposure(static_cast<float>(s.exposure)),
+        spread(sample_spread(camera, s.samples_per_pixel)) {}
 
   // Shades every sample of the batch (Renderer::render_visual states the model) and hands
   // emit(i, colour) each sample's colour, in batch order.
@@ -146,6 +164,7 @@ void VisualShading::shade(const CameraBatch& batch, const Emit& emit) const {
   scratch.weight.resize(count);  // cos(incidence), read only where there is a shadow ray
   scratch.light.resize(count);   // all the light but the sun's, read only at hits
   scratch.colour.resize(count);  // the reflectance, read only at hits
+  scratch.footprint.resize(count);  // metres on the surface, read only at hits
   // Step 1: each hit's sky light, and one shadow ray toward the sun from every front hit
   // that faces it.
   for (std::size_t i = 0; i < count; ++i) {
@@ -153,15 +172,20 @@ void VisualShading::shade(const CameraBatch& batch, const Emit& emit) const {
     prefetch_patch_ahead(geometry, batch, i, &mesh::Patch::face_id);
     const rt::Hit& hit = batch.hits[i];
     if (!hit.hit()) continue;
-    if (!hit.front) {
-      scratch.light[i] = kBackFaceAmbient * ambient;
-      continue;
-    }
     // The face's frame: its normal is every patch's normal (mesh::Patch::normal), read here
     // from the few faces rather than the many patches, whose other cache line the lookup
     // would miss for distant hits.
     const mesh::FaceFrame& face_frame = geometry.face_of_patch(hit.patch_id).frame;
     const Vec3& normal = face_frame.normal;
+    // Camera rays are unit: the distance is in metres.
+    const Vec3f& d = batch.rays[i].direction;
+    const float cosine = std::abs(d.x * static_cast<float>(normal.x) + d.y * static_cast<float>(normal.y) +
+                                  d.z * static_cast<float>(normal.z));
+    scratch.footprint[i] = hit.distance * spread / std::max(cosine, 1.0f / kMaxFootprintStretch);
+    if (!hit.front) {
+      scratch.light[i] = kBackFaceAmbient * ambient;
+      continue;
+    }
     // The sky view of an unobstructed plane tilted by beta is (1 + cos beta) / 2.
     scratch.light[i] = ambient * 0.5f * (1.0f + static_cast<float>(normal.z));
     if (!day) continue;
@@ -188,7 +212,10 @@ void VisualShading::shade(const CameraBatch& batch, const Emit& emit) const {
   // neighbouring samples.
   for (std::size_t i = 0; i < count; ++i) {
     const rt::Hit& hit = batch.hits[i];
-    if (hit.hit()) scratch.colour[i] = appearance.reflectance(hit.patch_id, hit.face_uv_m, settings.material_detail);
+    if (hit.hit()) {
+      scratch.colour[i] =
+          appearance.reflectance(hit.patch_id, hit.face_uv_m, settings.material_detail, scratch.footprint[i]);
+    }
   }
 
   // Step 3: every sample's colour.
@@ -212,7 +239,7 @@ Renderer::Renderer(const mesh::Mesh& mesh, const rt::RayTracer& tracer, const ma
 materials::Image Renderer::render_visual(const Camera& camera, const VisualSettings& settings) const {
   const CameraFrame frame(camera);
   require_samples(settings.samples_per_pixel);
-  const VisualShading shading(mesh_, tracer_, appearance_, settings);
+  const VisualShading shading(mesh_, tracer_, appearance_, settings, camera);
   const int spp = settings.samples_per_pixel;
   // The image straight from each row of tiles' sums, without a film over the whole image
   // (16 bytes a pixel, cleared, added to and read back): the same bytes as accumulate_visual's
@@ -238,7 +265,7 @@ void Renderer::accumulate_visual(const Camera& camera, const VisualSettings& set
   const CameraFrame frame(camera);
   require_samples(settings.samples_per_pixel);
   require_film_of(camera, film);
-  const VisualShading shading(mesh_, tracer_, appearance_, settings);
+  const VisualShading shading(mesh_, tracer_, appearance_, settings, camera);
   trace_camera_samples(frame, settings.samples_per_pixel, settings.seed, tracer_,
                        [&](const CameraBatch& batch) {
     UR_CHECK(film.contains_rows(batch.y0, batch.y1), "the batch's pixels are on the film");

@@ -11,4 +11,5 @@ urbanray_test(urbanray_render_tests
     image_paths_test.cpp
     render_mode_test.cpp
     merged_geometry_test.cpp
+    mip_texture_test.cpp
   DEPS urbanray::render urbanray::rt urbanray::mesh urbanray::materials urbanray::sky TBB::tbb)
