@@ -115,25 +115,28 @@ std::optional<WindowHit> locate_window(const WallProperties& wall, int windows_p
 
 }  // namespace
 
-LayoutSample FaceLayout::at(Vec2 face_uv_m) const {
-  if (type_ == nullptr) return LayoutSample{base_material_, Skin::base, face_uv_m};
+FaceLayout::SkinSample FaceLayout::skin_at(Vec2 face_uv_m) const {
+  if (type_ == nullptr) return SkinSample{Skin::base, face_uv_m};
   const WallProperties& wall = type_->wall;
   const auto hit = locate_window(wall, windows_per_floor_, floors_, first_window_u_m_, face_uv_m);
   if (!hit) {
     // The base texture tiles in metres.
-    return LayoutSample{
-        base_material_, Skin::base,
-        Vec2{face_uv_m.x / type_->base_tile_m.x, face_uv_m.y / type_->base_tile_m.y}};
+    return SkinSample{Skin::base, Vec2{face_uv_m.x / type_->base_tile_m.x, face_uv_m.y / type_->base_tile_m.y}};
   }
   // The window texture is stretched over the (unclipped) window: the thesis' xTexCord =
   // (perc_width - perc_min_quantity) / actual_win_len, likewise for the height.
-  const Vec2 window_st{hit->offset_m.x / wall.window_width_m,
-                       hit->offset_m.y / wall.window_height_m};
+  return SkinSample{Skin::window,
+                    Vec2{hit->offset_m.x / wall.window_width_m, hit->offset_m.y / wall.window_height_m}};
+}
+
+LayoutSample FaceLayout::at(Vec2 face_uv_m) const {
+  const SkinSample sample = skin_at(face_uv_m);
+  if (sample.skin == Skin::base) return LayoutSample{base_material_, Skin::base, sample.texture_st};
   // A type built in code without a window map is window_material across the whole window.
   const MaterialId material = type_->window_map.colours.empty()
                                   ? type_->window_material
-                                  : type_->window_map.material_at(window_st);
-  return LayoutSample{material, Skin::window, window_st};
+                                  : type_->window_map.material_at(sample.texture_st);
+  return LayoutSample{material, Skin::window, sample.texture_st};
 }
 
 std::optional<WindowRect> FaceLayout::window_at(Vec2 face_uv_m) const {

@@ -48,6 +48,13 @@ class FaceLayout {
 
   // Which material, and which texture coordinates, at face point uv (metres).
   LayoutSample at(Vec2 face_uv_m) const;
+  // at() without the window map's material: the skin and its texture coordinates, all the
+  // renderer's textures need.
+  struct SkinSample {
+    Skin skin = Skin::base;
+    Vec2 texture_st;  // as LayoutSample::texture_st
+  };
+  SkinSample skin_at(Vec2 face_uv_m) const;
   // The window containing uv, if any.
   std::optional<WindowRect> window_at(Vec2 face_uv_m) const;
 

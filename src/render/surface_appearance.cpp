@@ -107,16 +107,21 @@ LinearRgb SurfaceAppearance::reflectance(std::uint32_t patch_id, Vec2 face_uv_m,
     }
     return material_colour(layout.base_material(), face_uv_m, footprint_m);
   }
-  const materials::LayoutSample sample = layout.at(face_uv_m);
-  if (sample.skin == materials::Skin::window && look.window) {
-    return look.window->nearest(sample.texture_st.x, sample.texture_st.y,
-                                look.window->level_for(footprint_m * look.window_texels_per_m));
+  // The skin decides the texture; only a window without a texture needs its material (the
+  // window map's, the one lookup that misses the cache for distant walls).
+  const materials::FaceLayout::SkinSample sample = layout.skin_at(face_uv_m);
+  if (sample.skin == materials::Skin::window) {
+    if (look.window) {
+      return look.window->nearest(sample.texture_st.x, sample.texture_st.y,
+                                  look.window->level_for(footprint_m * look.window_texels_per_m));
+    }
+    return material_colour(layout.at(face_uv_m).material, face_uv_m, footprint_m);
   }
-  if (sample.skin == materials::Skin::base && sample.material == type->base_material && look.base) {
+  if (layout.base_material() == type->base_material && look.base) {
     return look.base->nearest_tiled(sample.texture_st.x, sample.texture_st.y,
                                     look.base->level_for(footprint_m * look.base_texels_per_m));
   }
-  return material_colour(sample.material, face_uv_m, footprint_m);
+  return material_colour(layout.base_material(), face_uv_m, footprint_m);
 }
 
 }  // namespace urbanray::render

@@ -290,5 +290,31 @@ TEST(FaceLayout, GlassAreaOfARoundWindowFaceIsTheDiscArea) {
   EXPECT_NEAR(fraction, expected, 3.0 * binomial_error);
 }
 
+// skin_at is at() without the window map's material: the same skin and texture coordinates
+// at every point, on and off the windows, of a face with a window map and of a bare type.
+TEST(FaceLayout, SkinAtIsAtWithoutTheMaterial) {
+  BuildingType round = make_type(kRoundWindows);
+  round.window_map = round_window_map(64, 0.1);
+  const BuildingType bare = make_type(kRedBrickType1);
+  const Vec2 extent{12.0, 7.0};
+  const BuildingType* const types[] = {&round, &bare};
+  for (const BuildingType* type : types) {
+    const FaceLayout layout = FaceLayout::windowed(*type, extent);
+    int windows = 0;
+    for (int i = -2; i <= 122; ++i) {
+      for (int j = -2; j <= 72; ++j) {
+        const Vec2 uv{i * 0.1 + 0.013, j * 0.1 + 0.017};
+        const LayoutSample full = layout.at(uv);
+        const FaceLayout::SkinSample skin = layout.skin_at(uv);
+        ASSERT_EQ(skin.skin, full.skin) << uv.x << "," << uv.y;
+        ASSERT_EQ(skin.texture_st.x, full.texture_st.x);
+        ASSERT_EQ(skin.texture_st.y, full.texture_st.y);
+        if (skin.skin == Skin::window) ++windows;
+      }
+    }
+    EXPECT_GT(windows, 100);  // the grid crosses the windows
+  }
+}
+
 }  // namespace
 }  // namespace urbanray::materials
