@@ -157,7 +157,8 @@ std::size_t view_factor_bytes_of(const viewfactor::ViewFactors& vf, bool held) {
   const viewfactor::SkyView& s = vf.sky;
   return bytes(f.row_start) + bytes(f.to_element) + bytes(f.factor) + bytes(f.factor_stderr) +
          bytes(s.sky_view_factor) + bytes(s.sky_view_stderr) + bytes(s.beyond_domain_fraction) +
-         bytes(s.beyond_domain_stderr) + bytes(s.sky_patch_weights);
+         bytes(s.beyond_domain_stderr) + bytes(s.patch_start) + bytes(s.patch_id) +
+         bytes(s.patch_weight);
 }
 
 std::size_t sample_point_bytes_of(const viewfactor::SamplePoints& samples) {
@@ -264,7 +265,9 @@ std::unique_ptr<PhysicsCity> build_city(long element_target) {
                settings.sample_grid_n, settings.sample_grid_n, settings.rays_per_point,
                seconds_since(start), static_cast<double>(city->view_factor_bytes) * per_element,
                static_cast<double>(city->view_factor_used_bytes) * per_element,
-               static_cast<double>(vector_bytes(city->view_factors.sky.sky_patch_weights)) *
+               static_cast<double>(vector_bytes(city->view_factors.sky.patch_start) +
+                                   vector_bytes(city->view_factors.sky.patch_id) +
+                                   vector_bytes(city->view_factors.sky.patch_weight)) *
                    per_element,
                static_cast<double>(city->sample_point_bytes) * per_element);
   return city;

@@ -17,6 +17,7 @@
 
 #include "core/vec.h"
 #include "sky/perez_sky.h"
+#include "viewfactor/sky_view.h"
 
 namespace urbanray::radiation {
 
@@ -35,6 +36,24 @@ double diffuse_sky_irradiance_W_m2(std::span<const Weight> weights, double sky_v
   for (std::size_t k = 0; k < weights.size(); ++k) {
     binned += weights[k];
     weighted_radiance += weights[k] * patch_radiance_W_m2_sr[k];
+  }
+  return std::numbers::pi * weighted_radiance +
+         std::max(0.0, sky_view_factor - binned) * dhi_W_m2;
+}
+
+// The same from the sparse weights of the patches the rays escaped through (SkyPatchWeights:
+// patch ids in increasing order): the dense sum without its zero terms (x + 0 = x), so the
+// very same number.
+inline double diffuse_sky_irradiance_W_m2(const viewfactor::SkyPatchWeights& weights,
+                                          double sky_view_factor,
+                                          std::span<const double> patch_radiance_W_m2_sr,
+                                          double dhi_W_m2) {
+  double binned = 0.0;
+  double weighted_radiance = 0.0;
+  for (std::size_t k = 0; k < weights.patch.size(); ++k) {
+    const double w = weights.weight[k];
+    binned += w;
+    weighted_radiance += w * patch_radiance_W_m2_sr[weights.patch[k]];
   }
   return std::numbers::pi * weighted_radiance +
          std::max(0.0, sky_view_factor - binned) * dhi_W_m2;

@@ -4,6 +4,13 @@
 
 namespace urbanray::viewfactor {
 
+std::vector<float> SkyView::dense_patch_weights(std::uint32_t element) const {
+  std::vector<float> dense(kTregenzaPatchCount, 0.0f);
+  const SkyPatchWeights weights = patch_weights(element);
+  for (std::size_t k = 0; k < weights.patch.size(); ++k) dense[weights.patch[k]] = weights.weight[k];
+  return dense;
+}
+
 SkyViewAccumulator::SkyViewAccumulator(std::vector<std::uint32_t> points_per_element,
                                        int rays_per_point)
     : points_per_element_(std::move(points_per_element)),
@@ -39,8 +46,16 @@ SkyView SkyViewAccumulator::finish() const {
     view.beyond_domain_fraction[e] = beyond.mean;
     view.beyond_domain_stderr[e] = beyond.stderr_;
   }
-  view.sky_patch_weights.reserve(bins_.size());
-  for (const double w : bins_) view.sky_patch_weights.push_back(static_cast<float>(w));
+  view.patch_start.reserve(n + 1);
+  for (std::size_t e = 0; e < n; ++e) {
+    for (std::size_t k = 0; k < kTregenzaPatchCount; ++k) {
+      const double w = bins_[e * kTregenzaPatchCount + k];
+      if (w == 0.0) continue;
+      view.patch_id.push_back(static_cast<std::uint8_t>(k));
+      view.patch_weight.push_back(static_cast<float>(w));
+    }
+    view.patch_start.push_back(static_cast<std::uint32_t>(view.patch_id.size()));
+  }
   return view;
 }
 

@@ -1,10 +1,10 @@
 #include "viewfactor/view_factors.h"
 
-#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <limits>
 #include <cmath>
 #include <span>
 #include <vector>
@@ -62,7 +62,8 @@ class BinSums {
     sums_[bin] += weight;
     touched_[bin / 64] |= std::uint64_t{1} << (bin % 64);
   }
-  // out(bin, sum) for each touched bin in increasing order; then all zero again.
+  // out(bin, sum) for each touched bin in increasing order (sums of 0 too); then all zero
+  // again.
   template <typename Out>
   void drain(Out&& out) {
     for (std::size_t word = 0; word < touched_.size(); ++word) {
@@ -95,6 +96,9 @@ struct ChunkWork {
   BinSums bins;
 
   std::vector<double> sky, sky_stderr, beyond, beyond_stderr;
+  std::vector<std::uint32_t> patch_count;  // per element: its sky patches
+  std::vector<std::uint8_t> patch_id;
+  std::vector<float> patch_weight;
   std::vector<std::uint32_t> row_length;
   std::vector<std::uint32_t> to_element;
   std::vector<double> factor, factor_stderr;
@@ -104,6 +108,9 @@ struct ChunkWork {
     sky_stderr.clear();
     beyond.clear();
     beyond_stderr.clear();
+    patch_count.clear();
+    patch_id.clear();
+    patch_weight.clear();
     row_length.clear();
     to_element.clear();
     factor.clear();
@@ -156,11 +163,9 @@ void sort_hit_keys(ChunkWork& work) {
 
 class ChunkSampler {
  public:
-  // sky_patch_weights: the elements' rows of SkyView::sky_patch_weights, zero, each written
-  // by the chunk of its element only.
   ChunkSampler(const mesh::Mesh& mesh, const mesh::ElementTable& elements,
                const rt::RayTracer& tracer, const ViewFactorSettings& settings,
-               const SamplePoints& samples, std::uint64_t seed, float* sky_patch_weights)
+               const SamplePoints& samples, std::uint64_t seed)
       : mesh_(mesh),
         elements_(elements),
         tracer_(tracer),
@@ -170,9 +175,7 @@ class ChunkSampler {
         m_(static_cast<std::size_t>(settings.rays_per_point)),
         points_per_call_(std::max<std::size_t>(1, settings.rays_per_batch / m_)),
         directions_(settings.rays_per_point),
-        sky_patch_weights_(sky_patch_weights),
-        last_patch_(elements.first_element_of_patch.size() - 1),
-        element_count_(elements.elements.size()) {
+        last_patch_(elements.first_element_of_patch.size() - 1) {
     // An element of one point has estimates that depend on its ray counts alone: tabled,
     // through the very same arithmetic.
     const double m = static_cast<double>(m_);
@@ -292,19 +295,15 @@ class ChunkSampler {
     work.beyond.push_back(beyond_estimate.mean);
     work.beyond_stderr.push_back(beyond_estimate.stderr_);
 
-    // The element's row of sky-patch weights, zero but for the patches its rays escaped by.
-    // Its cache lines were zeroed long ago: the row two elements on is fetched for writing
-    // now, so that its stores do not wait on memory.
-    float* patch_weights = sky_patch_weights_ + static_cast<std::size_t>(e) * kTregenzaPatchCount;
-    if (e + 2 < element_count_) {
-      const char* ahead = reinterpret_cast<const char*>(patch_weights + 2 * kTregenzaPatchCount);
-      for (std::size_t byte = 0; byte < kTregenzaPatchCount * sizeof(float); byte += 64) {
-        __builtin_prefetch(ahead + byte, 1);
-      }
-    }
+    // The sky patches the element's rays escaped by (the touched bins of rays that did not
+    // escape hold 0), in increasing order.
+    const std::size_t patches_before = work.patch_id.size();
     work.bins.drain([&](std::uint32_t bin, double weight) {
-      patch_weights[bin] = static_cast<float>(weight);
+      if (weight == 0.0) return;
+      work.patch_id.push_back(static_cast<std::uint8_t>(bin));
+      work.patch_weight.push_back(static_cast<float>(weight));
     });
+    work.patch_count.push_back(static_cast<std::uint32_t>(work.patch_id.size() - patches_before));
 
     // F_ej: per point the share of its rays that hit j (runs of equal keys), summed over the
     // points in order; sorted by j, so the row comes out sorted.
@@ -341,9 +340,7 @@ class ChunkSampler {
   std::size_t points_per_call_;
   HemisphereBatch directions_;
   std::vector<Estimate> one_point_estimate_;  // [c]: of c rays of the M of a lone point
-  float* sky_patch_weights_;
   std::size_t last_patch_;  // the last valid index of first_element_of_patch
-  std::size_t element_count_;
 };
 
 // Appends a chunk's results: its elements are the next ones in order.
@@ -353,6 +350,13 @@ void append_chunk(const ChunkWork& work, ViewFactors& result) {
   append_large(sky.sky_view_stderr, std::span<const double>(work.sky_stderr));
   append_large(sky.beyond_domain_fraction, std::span<const double>(work.beyond));
   append_large(sky.beyond_domain_stderr, std::span<const double>(work.beyond_stderr));
+  std::uint32_t patch_end = sky.patch_start.back();
+  for (const std::uint32_t count : work.patch_count) {
+    patch_end += count;
+    sky.patch_start.push_back(patch_end);
+  }
+  append_large(sky.patch_id, std::span<const std::uint8_t>(work.patch_id));
+  append_large(sky.patch_weight, std::span<const float>(work.patch_weight));
 
   ElementFactors& factors = result.factors;
   std::uint32_t row_end = factors.row_start.back();
@@ -379,17 +383,9 @@ ViewFactors compute_view_factors(const mesh::Mesh& mesh, const mesh::ElementTabl
                                  std::uint64_t seed) {
   UR_CHECK(settings.rays_per_point >= 1, "at least one ray per sample point");
   ViewFactors result;
-  // The dense sky-patch rows are the largest result (580 bytes per element): zeroed (and
-  // their pages faulted in) on one thread while the others place the sample points.
   SkyView& sky = result.sky;
   const std::size_t element_count = elements.elements.size();
-  tbb::parallel_invoke(
-      [&] {
-        resize_large(sky.sky_patch_weights, element_count * kTregenzaPatchCount, 0.0f);
-      },
-      [&] {
-        result.samples = make_sample_points(mesh, elements, settings.sample_grid_n, seed);
-      });
+  result.samples = make_sample_points(mesh, elements, settings.sample_grid_n, seed);
   const SamplePoints& samples = result.samples;
   UR_CHECK(samples.points_per_element.size() == element_count, "a point count per element");
   const auto m = static_cast<std::size_t>(settings.rays_per_point);
@@ -402,6 +398,16 @@ ViewFactors compute_view_factors(const mesh::Mesh& mesh, const mesh::ElementTabl
   reserve_large(sky.sky_view_stderr, element_count);
   reserve_large(sky.beyond_domain_fraction, element_count);
   reserve_large(sky.beyond_domain_stderr, element_count);
+  // Sky patches: at most min(145, its rays) per element.
+  std::size_t patch_bound = 0;
+  for (const std::uint32_t points : samples.points_per_element) {
+    patch_bound += std::min<std::size_t>(kTregenzaPatchCount, points * m);
+  }
+  UR_CHECK(patch_bound <= std::numeric_limits<std::uint32_t>::max(),
+           "the sky patches' row starts fit 32 bits");
+  reserve_large(sky.patch_start, element_count + 1);
+  reserve_large(sky.patch_id, patch_bound);
+  reserve_large(sky.patch_weight, patch_bound);
   ElementFactors& factors = result.factors;
   reserve_large(factors.row_start, element_count + 1);
   factors.row_start.push_back(0);
@@ -414,8 +420,7 @@ ViewFactors compute_view_factors(const mesh::Mesh& mesh, const mesh::ElementTabl
   // stream, each element is reduced from its own points alone) and appended in element
   // order: bit-identical results for any thread count and chunking.
   const std::vector<ElementChunk> chunks = plan_chunks(samples.points_per_element, m);
-  const ChunkSampler sampler(mesh, elements, tracer, settings, samples, seed,
-                             sky.sky_patch_weights.data());
+  const ChunkSampler sampler(mesh, elements, tracer, settings, samples, seed);
   std::vector<ChunkWork> slots(chunk_slot_count());
   for_each_chunk_in_order(
       chunks.size(), slots.size(),
@@ -423,6 +428,7 @@ ViewFactors compute_view_factors(const mesh::Mesh& mesh, const mesh::ElementTabl
       [&](std::size_t slot, std::size_t /*chunk*/) { append_chunk(slots[slot], result); });
   result.rays_traced = ray_count;
   UR_CHECK(factors.row_start.size() == element_count + 1, "a row per element");
+  UR_CHECK(sky.patch_start.size() == element_count + 1, "a sky-patch row per element");
   return result;
 }
 

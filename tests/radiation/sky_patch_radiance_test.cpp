@@ -3,6 +3,8 @@
 #include "radiation/sky_patch_radiance.h"
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -44,6 +46,30 @@ TEST(TregenzaSkyQuadrature, DarkAndIsotropicSkies) {
   for (const double value : quadrature.perez({30.0, 0.0, 95.0, 180.0, 212})) {
     EXPECT_DOUBLE_EQ(value, 30.0 / std::numbers::pi);
   }
+}
+
+// The sparse sky bins give the dense sum's very number: the zero terms it leaves out add
+// nothing. A Perez sky, and an element that sees a scattered third of the patches.
+TEST(DiffuseSkyIrradiance, SparseWeightsGiveTheDenseSumExactly) {
+  const auto patches = sky::tregenza_patches();
+  const TregenzaSkyQuadrature quadrature(patches);
+  const std::vector<double> radiance = quadrature.perez(sky::PerezSkyInput{120.0, 700.0, 40.0, 180.0, 212});
+  std::vector<float> dense(viewfactor::kTregenzaPatchCount, 0.0f);
+  std::vector<std::uint8_t> ids;
+  std::vector<float> weights;
+  for (std::size_t k = 0; k < dense.size(); k += 3) {
+    dense[k] = static_cast<float>(0.001 * static_cast<double>(k % 7 + 1));
+    ids.push_back(static_cast<std::uint8_t>(k));
+    weights.push_back(dense[k]);
+  }
+  const double sky_view_factor = 0.45;  // more than the bins: misses counted as sky
+  const double from_dense = diffuse_sky_irradiance_W_m2(std::span<const float>(dense), sky_view_factor,
+                                                        std::span<const double>(radiance), 120.0);
+  const double from_sparse = diffuse_sky_irradiance_W_m2(
+      viewfactor::SkyPatchWeights{std::span<const std::uint8_t>(ids), std::span<const float>(weights)},
+      sky_view_factor, std::span<const double>(radiance), 120.0);
+  EXPECT_GT(from_dense, 0.0);
+  EXPECT_EQ(from_sparse, from_dense);
 }
 
 }  // namespace

@@ -102,8 +102,19 @@ TEST(AnalyticViewFactor, SkyBinsSumToTheSkyViewFactorAndStaySparse) {
   const auto p = prepare(testing::opposed_unit_squares());
   const ViewFactors vf = compute_view_factors(*p.mesh, p.elements, *p.tracer, {}, kSeed);
   double bins = 0.0;
-  for (const float w : vf.sky.patch_weights(0)) bins += w;
+  const SkyPatchWeights weights = vf.sky.patch_weights(0);
+  ASSERT_FALSE(weights.patch.empty());
+  for (std::size_t k = 0; k < weights.patch.size(); ++k) {
+    bins += weights.weight[k];
+    EXPECT_GT(weights.weight[k], 0.0f);  // only the patches the rays escaped through
+    if (k > 0) {
+      EXPECT_LT(weights.patch[k - 1], weights.patch[k]);
+    }
+    // The dense row holds the same weights.
+    EXPECT_EQ(vf.sky.dense_patch_weights(0)[weights.patch[k]], weights.weight[k]);
+  }
   EXPECT_NEAR(bins, vf.sky.sky_view_factor[0], 1e-6);
+  EXPECT_EQ(vf.sky.patch_start.size(), p.elements.elements.size() + 1);
   // Two elements that only see each other: one entry per row.
   EXPECT_EQ(vf.factors.entry_count(), 2u);
   EXPECT_EQ(vf.rays_traced, static_cast<std::uint64_t>(vf.samples.points.size()) * 64u);

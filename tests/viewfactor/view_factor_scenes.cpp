@@ -120,7 +120,9 @@ void expect_identical(const ViewFactors& a, const ViewFactors& b) {
   EXPECT_EQ(a.sky.sky_view_stderr, b.sky.sky_view_stderr);
   EXPECT_EQ(a.sky.beyond_domain_fraction, b.sky.beyond_domain_fraction);
   EXPECT_EQ(a.sky.beyond_domain_stderr, b.sky.beyond_domain_stderr);
-  EXPECT_EQ(a.sky.sky_patch_weights, b.sky.sky_patch_weights);
+  EXPECT_EQ(a.sky.patch_start, b.sky.patch_start);
+  EXPECT_EQ(a.sky.patch_id, b.sky.patch_id);
+  EXPECT_EQ(a.sky.patch_weight, b.sky.patch_weight);
   EXPECT_EQ(a.factors.row_start, b.factors.row_start);
   EXPECT_EQ(a.factors.to_element, b.factors.to_element);
   EXPECT_EQ(a.factors.factor, b.factors.factor);
