@@ -25,6 +25,18 @@ void add(const char* name, void (*function)(benchmark::State&), long building_co
       ->Unit(benchmark::kMillisecond);
 }
 
+struct ViewFactorCase {
+  long building_count, sample_grid_n, rays_per_point;
+};
+
+void add_view_factors(const char* name, void (*function)(benchmark::State&), const ViewFactorCase& c) {
+  benchmark::RegisterBenchmark(name, function)
+      ->Args({c.building_count, c.sample_grid_n, c.rays_per_point})
+      ->ArgNames({"buildings", "grid", "rays"})
+      ->UseRealTime()
+      ->Unit(benchmark::kMillisecond);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -58,13 +70,16 @@ int main(int argc, char** argv) {
         building_count);
 #endif
   }
-  // View-factor sampling against raw Embree on the same rays (10,000 boxes would take
-  // ~100M rays an iteration: left out).
-  for (const long building_count : {4L, 1000L}) {
-    add("ViewFactors_Sampling", urbanray::bench::BM_ViewFactors_Sampling, building_count);
+  // View-factor sampling against raw Embree on the same rays: a run's default sampling
+  // (4 x 4 points of 64 rays per patch, ~40M rays on the 4-box city; the goal's numbers), and
+  // 1 point of 16 rays, where the per-element work weighs 64 times more per ray (the
+  // 1,000-box city's default sampling would take ~630M rays an iteration: left out).
+  for (const ViewFactorCase& c : {ViewFactorCase{4, 4, 64}, ViewFactorCase{4, 1, 16},
+                                  ViewFactorCase{1000, 1, 16}}) {
+    add_view_factors("ViewFactors_Sampling", urbanray::bench::BM_ViewFactors_Sampling, c);
 #ifdef URBANRAY_BENCH_RAW_EMBREE
-    add("RawEmbree_ViewFactorRays_ClosestHit",
-        urbanray::bench::BM_RawEmbree_ViewFactorRays_ClosestHit, building_count);
+    add_view_factors("RawEmbree_ViewFactorRays_ClosestHit",
+                     urbanray::bench::BM_RawEmbree_ViewFactorRays_ClosestHit, c);
 #endif
   }
   benchmark::Initialize(&argc, argv);

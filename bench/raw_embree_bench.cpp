@@ -181,7 +181,7 @@ void BM_RawEmbree_CameraRays_ClosestHit(benchmark::State& state) {
 }
 
 void BM_RawEmbree_ViewFactorRays_ClosestHit(benchmark::State& state) {
-  run_intersect(state, view_factor_rays(static_cast<std::size_t>(state.range(0))),
+  run_intersect(state, view_factor_rays(view_factor_sampling_of(state)),
                 RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT);
 }
 

@@ -7,7 +7,6 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <map>
 #include <memory>
 #include <string>
@@ -47,51 +46,52 @@ class RecordingTracer final : public rt::RayTracer {
 
 }  // namespace
 
-// 1 x 1 points and 16 rays per patch unless URBANRAY_BENCH_VF_SAMPLE_GRID_N and
-// URBANRAY_BENCH_VF_RAYS_PER_POINT say otherwise (4 and 64 are a run's defaults).
-viewfactor::ViewFactorSettings bench_view_factor_settings() {
-  const auto from_environment = [](const char* name, int fallback) {
-    const char* text = std::getenv(name);
-    return text != nullptr ? std::max(1, std::atoi(text)) : fallback;
-  };
+ViewFactorSampling view_factor_sampling_of(const benchmark::State& state) {
+  return {static_cast<long>(state.range(0)), static_cast<int>(state.range(1)),
+          static_cast<int>(state.range(2))};
+}
+
+viewfactor::ViewFactorSettings settings_of(const ViewFactorSampling& sampling) {
   viewfactor::ViewFactorSettings settings;
-  settings.sample_grid_n = from_environment("URBANRAY_BENCH_VF_SAMPLE_GRID_N", 1);
-  settings.rays_per_point = from_environment("URBANRAY_BENCH_VF_RAYS_PER_POINT", 16);
+  settings.sample_grid_n = sampling.sample_grid_n;
+  settings.rays_per_point = sampling.rays_per_point;
   return settings;
 }
 
-const std::vector<rt::Ray>& view_factor_rays(std::size_t building_count) {
-  static std::map<std::size_t, std::unique_ptr<std::vector<rt::Ray>>> recorded;
-  auto& rays = recorded[building_count];
+const std::vector<rt::Ray>& view_factor_rays(const ViewFactorSampling& sampling) {
+  static std::map<ViewFactorSampling, std::unique_ptr<std::vector<rt::Ray>>> recorded;
+  auto& rays = recorded[sampling];
   if (!rays) {
     rays = std::make_unique<std::vector<rt::Ray>>();
+    const auto building_count = static_cast<std::size_t>(sampling.building_count);
     const BenchCity& city = bench_city(building_count);
     const RecordingTracer recorder(bench_tracer(building_count), *rays);
     // compute_view_factors calls the tracer from several threads at once; on one thread its
     // calls come one after another.
     const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
     viewfactor::compute_view_factors(city.mesh, mesh::one_element_per_patch(city.mesh), recorder,
-                                     bench_view_factor_settings(), kSeed);
+                                     settings_of(sampling), kSeed);
   }
   return *rays;
 }
 
 void BM_ViewFactors_Sampling(benchmark::State& state) {
-  const auto building_count = static_cast<std::size_t>(state.range(0));
+  const ViewFactorSampling sampling = view_factor_sampling_of(state);
+  const auto building_count = static_cast<std::size_t>(sampling.building_count);
   const BenchCity& city = bench_city(building_count);
   const rt::RayTracer& tracer = bench_tracer(building_count);
   const mesh::ElementTable elements = mesh::one_element_per_patch(city.mesh);
+  const viewfactor::ViewFactorSettings settings = settings_of(sampling);
   std::uint64_t rays = 0;
   for (auto _ : state) {
-    const auto result = viewfactor::compute_view_factors(city.mesh, elements, tracer,
-                                                         bench_view_factor_settings(), kSeed);
+    const auto result = viewfactor::compute_view_factors(city.mesh, elements, tracer, settings, kSeed);
     rays += result.rays_traced;
     benchmark::DoNotOptimize(result.sky.sky_view_factor.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(rays));
   state.counters["elements"] = static_cast<double>(elements.elements.size());
   // Which vector kernel drew the directions (the rates depend on it).
-  const viewfactor::HemisphereBatch directions(bench_view_factor_settings().rays_per_point);
+  const viewfactor::HemisphereBatch directions(settings.rays_per_point);
   state.SetLabel("directions: " + std::string(directions.kernel_name()));
 }
 

@@ -1,20 +1,30 @@
 // View-factor sampling measured against raw Embree on the very rays it traces: the settings
-// of the benchmark, and those rays, recorded once per city.
+// of each benchmark, and those rays, recorded once per city and sampling.
 #pragma once
 
 #include <cstddef>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 #include "rt/ray.h"
 #include "viewfactor/view_factors.h"
 
 namespace urbanray::bench {
 
-// One sample point per patch and 16 hemisphere rays per point: ~0.6M rays for 4 boxes, ~10M
-// for 1,000, enough to time and few enough to repeat.
-viewfactor::ViewFactorSettings bench_view_factor_settings();
+// A benchmark's sampling: N x N sample points per patch, M rays per point.
+struct ViewFactorSampling {
+  long building_count = 4;
+  int sample_grid_n = 4;
+  int rays_per_point = 64;
+  auto operator<=>(const ViewFactorSampling&) const = default;
+};
 
-// Every ray compute_view_factors traces on bench_city(building_count) with those settings.
-const std::vector<rt::Ray>& view_factor_rays(std::size_t building_count);
+// The sampling of a view-factor benchmark from its arguments (buildings, grid, rays).
+ViewFactorSampling view_factor_sampling_of(const benchmark::State& state);
+viewfactor::ViewFactorSettings settings_of(const ViewFactorSampling& sampling);
+
+// Every ray compute_view_factors traces on the sampling's city with its settings.
+const std::vector<rt::Ray>& view_factor_rays(const ViewFactorSampling& sampling);
 
 }  // namespace urbanray::bench

@@ -10,9 +10,8 @@ namespace urbanray::viewfactor {
 
 void advise_huge_pages(void* data, std::size_t bytes) {
 #if defined(MADV_HUGEPAGE)
-  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
-  // Below two huge pages the advice splits the allocator's mapping for little gain.
-  if (data == nullptr || bytes < 2 * kHugePage) return;
+  constexpr std::uintptr_t kHugePage = kHugePageBytes;
+  if (data == nullptr || bytes < kHugePage) return;
   // Only whole huge pages inside the range: the advice applies to page-aligned ranges, and
   // the allocator's own bytes before `data` stay untouched.
   const auto begin = reinterpret_cast<std::uintptr_t>(data);

@@ -18,16 +18,26 @@
 
 namespace urbanray::viewfactor {
 
-// Hints that [data, data + bytes) will soon be written in full. A no-op below a few MiB.
+// The transparent huge page of x86-64 Linux.
+inline constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+
+// Hints that [data, data + bytes) will soon be written in full: the whole huge pages inside
+// it. A no-op below one huge page.
 void advise_huge_pages(void* data, std::size_t bytes);
 
-// v.reserve(capacity) into freshly advised storage, keeping v's contents.
+// v.reserve(capacity) into freshly advised storage, keeping v's contents. From one huge page
+// up, the storage is one huge page longer than asked (address space only: pages never
+// written cost no memory), so that the advised huge pages cover all of the asked bytes
+// whatever the allocator's alignment: a 3 MB vector of the 4-box benchmark city otherwise
+// often holds no aligned huge page at all, and its first writes fault 4 KiB at a time.
 template <typename T>
 void reserve_large(std::vector<T>& v, std::size_t capacity) {
   if (capacity <= v.capacity()) return;
+  const std::size_t bytes = capacity * sizeof(T);
+  const std::size_t padded = bytes >= kHugePageBytes ? capacity + kHugePageBytes / sizeof(T) + 1 : capacity;
   std::vector<T> grown;
-  grown.reserve(capacity);
-  advise_huge_pages(grown.data(), capacity * sizeof(T));
+  grown.reserve(padded);
+  advise_huge_pages(grown.data(), padded * sizeof(T));
   grown.insert(grown.end(), std::make_move_iterator(v.begin()), std::make_move_iterator(v.end()));
   v.swap(grown);
 }
