@@ -27,9 +27,10 @@ void advise_huge_pages(void* data, std::size_t bytes);
 
 // v.reserve(capacity) into freshly advised storage, keeping v's contents. From one huge page
 // up, the storage is one huge page longer than asked (address space only: pages never
-// written cost no memory), so that the advised huge pages cover all of the asked bytes
-// whatever the allocator's alignment: a 3 MB vector of the 4-box benchmark city otherwise
-// often holds no aligned huge page at all, and its first writes fault 4 KiB at a time.
+// written cost no memory), so that the advised huge pages cover all of the asked bytes but
+// those before the first 2 MiB boundary, whatever the allocator's alignment: a 3 MB vector
+// of the 4-box benchmark city otherwise often holds no aligned huge page at all, and its
+// first writes fault 4 KiB at a time.
 template <typename T>
 void reserve_large(std::vector<T>& v, std::size_t capacity) {
   if (capacity <= v.capacity()) return;
