@@ -241,7 +241,7 @@ int main(int argc, char** argv) {
   // The goal first: 1280 x 720 of 1,000 buildings, visual and false colour.
   add("Render_Visual", BM_Render_Visual, 1280, 720, 1000);
   add("Render_Field", BM_Render_Field, 1280, 720, 1000);
-  // The same over the mesh's own primitives (615k quads instead of the merged 12k).
+  // The same over the mesh's own primitives (632k quads instead of the merged 46k).
   add("Render_Visual", BM_Render_Visual, 1280, 720, 1000, 0);
   add("Render_Field", BM_Render_Field, 1280, 720, 1000, 0);
   // Image size, 1,000 buildings.

@@ -4,8 +4,8 @@
 // merged into one quad per rectangle; the primitives of clipped cells are kept as they are.
 // The surfaces are the same (a merged quad's corners are the mesh's own corner vertices), so
 // a ray hits the same point; a hit on a merged quad finds its patch from the hit's face
-// (u, v) through the rectangle's cells (patch_at). A wall of 40 patches becomes one quad; a
-// 1,000-building city's 615,000 primitives become about 12,000.
+// (u, v) through the rectangle's cells (patch_at). A wall of 40 patches becomes one quad; the
+// 1,000-building city of the render benchmark, 631,933 primitives, becomes 46,471.
 #pragma once
 
 #include <array>
