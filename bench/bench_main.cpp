@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <vector>
 
 #include "bench_registry.h"
 #include "rt/ray_tracer_factory.h"
@@ -17,11 +18,16 @@ using urbanray::bench::BM_Interface_CameraRays_ClosestHit;
 using urbanray::bench::BM_Interface_WallRays_ClosestHit;
 using urbanray::bench::BM_Interface_WallRays_Occluded;
 
+// With --benchmark_repetitions: the least time, the one least disturbed by other load on a
+// shared machine (compare the least of each pair).
+double least(const std::vector<double>& values) { return *std::min_element(values.begin(), values.end()); }
+
 void add(const char* name, void (*function)(benchmark::State&), long building_count) {
   // Multithreaded inside each call: wall-clock time is the measure.
   benchmark::RegisterBenchmark(name, function)
       ->Arg(building_count)
       ->UseRealTime()
+      ->ComputeStatistics("min", least)
       ->Unit(benchmark::kMillisecond);
 }
 
@@ -34,6 +40,7 @@ void add_view_factors(const char* name, void (*function)(benchmark::State&), con
       ->Args({c.building_count, c.sample_grid_n, c.rays_per_point})
       ->ArgNames({"buildings", "grid", "rays"})
       ->UseRealTime()
+      ->ComputeStatistics("min", least)
       ->Unit(benchmark::kMillisecond);
 }
 
