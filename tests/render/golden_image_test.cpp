@@ -61,15 +61,7 @@ void compare_with_golden(const materials::Image& image, const std::string& name)
   EXPECT_GE(share, kRequiredShare) << name << ": largest channel difference " << worst;
 }
 
-Camera golden_camera() {
-  Camera camera;
-  camera.eye = {-14.0, -20.0, 12.0};
-  camera.look_at = {5.0, 4.0, 3.0};
-  camera.fov_deg = 50.0;
-  camera.width = 64;
-  camera.height = 48;
-  return camera;
-}
+Camera golden_camera() { return testing::box_overview_camera(64, 48); }
 
 TEST(GoldenImage, Visual) {
   const auto box = testing::make_box_scene();

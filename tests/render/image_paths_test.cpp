@@ -16,15 +16,8 @@
 namespace urbanray::render {
 namespace {
 
-Camera overview() {
-  Camera camera;
-  camera.eye = {-14.0, -20.0, 12.0};
-  camera.look_at = {5.0, 4.0, 3.0};
-  camera.fov_deg = 50.0;
-  camera.width = 37;  // not a multiple of the 4 x 4 tiles
-  camera.height = 23;
-  return camera;
-}
+// 37 x 23: not a multiple of the 4 x 4 tiles.
+Camera overview() { return testing::box_overview_camera(37, 23); }
 
 TEST(ImagePaths, RenderVisualIsTheFilmsPictureExactly) {
   const auto box = testing::make_box_scene();

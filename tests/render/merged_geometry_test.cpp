@@ -30,15 +30,7 @@ std::size_t differing_pixels(const materials::Image& a, const materials::Image& 
   return count;
 }
 
-Camera camera() {
-  Camera c;
-  c.eye = {-14.0, -20.0, 12.0};
-  c.look_at = {5.0, 4.0, 3.0};
-  c.fov_deg = 50.0;
-  c.width = 160;
-  c.height = 120;
-  return c;
-}
+Camera camera() { return testing::box_overview_camera(160, 120); }
 
 // At most 1 pixel in 500: the rays that pass within float rounding of an edge.
 constexpr double kEdgePixelShare = 0.002;

@@ -12,6 +12,7 @@
 #include "materials/building_type.h"
 #include "materials/image.h"
 #include "mesh/mesh.h"
+#include "render/camera.h"
 #include "rt/ray_tracer.h"
 #include "scene/scene.h"
 
@@ -38,5 +39,17 @@ struct BoxScene {
 // The box with corner (0, 0), the ground [-30, 40]^2, 2 m patches, its walls windowed by
 // test_building_type(). On the heap: the tracer refers to the mesh beside it.
 std::unique_ptr<BoxScene> make_box_scene();
+
+// The tests' view of the box from the south-west, above: its south and west walls, roof and
+// the ground around it, 50 degrees field of view, width x height pixels.
+inline Camera box_overview_camera(int width, int height) {
+  Camera camera;
+  camera.eye = {-14.0, -20.0, 12.0};
+  camera.look_at = {5.0, 4.0, 3.0};
+  camera.fov_deg = 50.0;
+  camera.width = width;
+  camera.height = height;
+  return camera;
+}
 
 }  // namespace urbanray::render::testing
