@@ -343,6 +343,15 @@ class ChunkSampler {
   std::size_t last_patch_;  // the last valid index of first_element_of_patch
 };
 
+// Compressed rows: the start of each next row, from the rows' lengths.
+void append_row_starts(std::vector<std::uint32_t>& row_start, const std::vector<std::uint32_t>& lengths) {
+  std::uint32_t end = row_start.back();
+  for (const std::uint32_t length : lengths) {
+    end += length;
+    row_start.push_back(end);
+  }
+}
+
 // Appends a chunk's results: its elements are the next ones in order.
 void append_chunk(const ChunkWork& work, ViewFactors& result) {
   SkyView& sky = result.sky;
@@ -350,20 +359,12 @@ void append_chunk(const ChunkWork& work, ViewFactors& result) {
   append_large(sky.sky_view_stderr, std::span<const double>(work.sky_stderr));
   append_large(sky.beyond_domain_fraction, std::span<const double>(work.beyond));
   append_large(sky.beyond_domain_stderr, std::span<const double>(work.beyond_stderr));
-  std::uint32_t patch_end = sky.patch_start.back();
-  for (const std::uint32_t count : work.patch_count) {
-    patch_end += count;
-    sky.patch_start.push_back(patch_end);
-  }
+  append_row_starts(sky.patch_start, work.patch_count);
   append_large(sky.patch_id, std::span<const std::uint8_t>(work.patch_id));
   append_large(sky.patch_weight, std::span<const float>(work.patch_weight));
 
   ElementFactors& factors = result.factors;
-  std::uint32_t row_end = factors.row_start.back();
-  for (const std::uint32_t length : work.row_length) {
-    row_end += length;
-    factors.row_start.push_back(row_end);
-  }
+  append_row_starts(factors.row_start, work.row_length);
   append_large(factors.to_element, std::span<const std::uint32_t>(work.to_element));
   append_large(factors.factor, std::span<const double>(work.factor));
   append_large(factors.factor_stderr, std::span<const double>(work.factor_stderr));
