@@ -1,11 +1,10 @@
 #include "viewfactor/view_factors.h"
 
-
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <span>
 #include <vector>
 
