@@ -11,6 +11,7 @@
 
 #include "bench_registry.h"
 #include "rt/ray_tracer_factory.h"
+#include "viewfactor_bench.h"
 
 namespace {
 
@@ -31,11 +32,9 @@ void add(const char* name, void (*function)(benchmark::State&), long building_co
       ->Unit(benchmark::kMillisecond);
 }
 
-struct ViewFactorCase {
-  long building_count, sample_grid_n, rays_per_point;
-};
+using urbanray::bench::ViewFactorSampling;
 
-void add_view_factors(const char* name, void (*function)(benchmark::State&), const ViewFactorCase& c) {
+void add_view_factors(const char* name, void (*function)(benchmark::State&), const ViewFactorSampling& c) {
   benchmark::RegisterBenchmark(name, function)
       ->Args({c.building_count, c.sample_grid_n, c.rays_per_point})
       ->ArgNames({"buildings", "grid", "rays"})
@@ -81,8 +80,8 @@ int main(int argc, char** argv) {
   // (4 x 4 points of 64 rays per patch, ~40M rays on the 4-box city; the goal's numbers), and
   // 1 point of 16 rays, where the per-element work weighs 64 times more per ray (the
   // 1,000-box city's default sampling would take ~630M rays an iteration: left out).
-  for (const ViewFactorCase& c : {ViewFactorCase{4, 4, 64}, ViewFactorCase{4, 1, 16},
-                                  ViewFactorCase{1000, 1, 16}}) {
+  for (const ViewFactorSampling& c : {ViewFactorSampling{4, 4, 64}, ViewFactorSampling{4, 1, 16},
+                                      ViewFactorSampling{1000, 1, 16}}) {
     add_view_factors("ViewFactors_Sampling", urbanray::bench::BM_ViewFactors_Sampling, c);
 #ifdef URBANRAY_BENCH_RAW_EMBREE
     add_view_factors("RawEmbree_ViewFactorRays_ClosestHit",
