@@ -24,6 +24,25 @@ namespace urbanray::radiation {
 // Projected solid angle (integral of cos zenith d omega) of a sky patch, sr.
 double projected_solid_angle_sr(const sky::SkyPatch& patch);
 
+namespace detail {
+// pi sum_k w_k L_patch(k) + max(0, sky_view_factor - sum_k w_k) DHI over k in [0, count), the
+// terms in order: the one sum of the dense and the sparse weights below.
+template <typename WeightAt, typename PatchAt>
+double diffuse_sky_sum_W_m2(std::size_t count, const WeightAt& weight_at, const PatchAt& patch_at,
+                            double sky_view_factor, std::span<const double> patch_radiance_W_m2_sr,
+                            double dhi_W_m2) {
+  double binned = 0.0;
+  double weighted_radiance = 0.0;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double w = weight_at(k);
+    binned += w;
+    weighted_radiance += w * patch_radiance_W_m2_sr[patch_at(k)];
+  }
+  return std::numbers::pi * weighted_radiance +
+         std::max(0.0, sky_view_factor - binned) * dhi_W_m2;
+}
+}  // namespace detail
+
 // The diffuse sky irradiance on a plane whose cosine-weighted rays escaped through the
 // Tregenza patches with shares `weights` (w_k): pi sum_k w_k L_k, plus DHI times any share of
 // the sky view that was not binned (rays below the horizon counted as sky).
@@ -31,14 +50,9 @@ template <typename Weight>
 double diffuse_sky_irradiance_W_m2(std::span<const Weight> weights, double sky_view_factor,
                                    std::span<const double> patch_radiance_W_m2_sr,
                                    double dhi_W_m2) {
-  double binned = 0.0;
-  double weighted_radiance = 0.0;
-  for (std::size_t k = 0; k < weights.size(); ++k) {
-    binned += weights[k];
-    weighted_radiance += weights[k] * patch_radiance_W_m2_sr[k];
-  }
-  return std::numbers::pi * weighted_radiance +
-         std::max(0.0, sky_view_factor - binned) * dhi_W_m2;
+  return detail::diffuse_sky_sum_W_m2(
+      weights.size(), [&](std::size_t k) { return static_cast<double>(weights[k]); },
+      [](std::size_t k) { return k; }, sky_view_factor, patch_radiance_W_m2_sr, dhi_W_m2);
 }
 
 // The same from the sparse weights of the patches the rays escaped through (SkyPatchWeights:
@@ -48,15 +62,10 @@ inline double diffuse_sky_irradiance_W_m2(const viewfactor::SkyPatchWeights& wei
                                           double sky_view_factor,
                                           std::span<const double> patch_radiance_W_m2_sr,
                                           double dhi_W_m2) {
-  double binned = 0.0;
-  double weighted_radiance = 0.0;
-  for (std::size_t k = 0; k < weights.patch.size(); ++k) {
-    const double w = weights.weight[k];
-    binned += w;
-    weighted_radiance += w * patch_radiance_W_m2_sr[weights.patch[k]];
-  }
-  return std::numbers::pi * weighted_radiance +
-         std::max(0.0, sky_view_factor - binned) * dhi_W_m2;
+  return detail::diffuse_sky_sum_W_m2(
+      weights.patch.size(), [&](std::size_t k) { return static_cast<double>(weights.weight[k]); },
+      [&](std::size_t k) { return static_cast<std::size_t>(weights.patch[k]); }, sky_view_factor,
+      patch_radiance_W_m2_sr, dhi_W_m2);
 }
 
 // L_k for every patch, W m-2 sr-1, in the order of `patches`, from a sky radiance

@@ -4,8 +4,8 @@
 
 #include <cmath>
 #include <cstdint>
-#include <vector>
 #include <numbers>
+#include <vector>
 
 #include <gtest/gtest.h>
 

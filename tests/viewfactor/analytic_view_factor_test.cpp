@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "view_factor_scenes.h"
 #include "viewfactor/view_factors.h"
@@ -103,6 +104,7 @@ TEST(AnalyticViewFactor, SkyBinsSumToTheSkyViewFactorAndStaySparse) {
   const ViewFactors vf = compute_view_factors(*p.mesh, p.elements, *p.tracer, {}, kSeed);
   double bins = 0.0;
   const SkyPatchWeights weights = vf.sky.patch_weights(0);
+  const std::vector<float> dense = vf.sky.dense_patch_weights(0);
   ASSERT_FALSE(weights.patch.empty());
   for (std::size_t k = 0; k < weights.patch.size(); ++k) {
     bins += weights.weight[k];
@@ -111,7 +113,7 @@ TEST(AnalyticViewFactor, SkyBinsSumToTheSkyViewFactorAndStaySparse) {
       EXPECT_LT(weights.patch[k - 1], weights.patch[k]);
     }
     // The dense row holds the same weights.
-    EXPECT_EQ(vf.sky.dense_patch_weights(0)[weights.patch[k]], weights.weight[k]);
+    EXPECT_EQ(dense[weights.patch[k]], weights.weight[k]);
   }
   EXPECT_NEAR(bins, vf.sky.sky_view_factor[0], 1e-6);
   EXPECT_EQ(vf.sky.patch_start.size(), p.elements.elements.size() + 1);
