@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# Proves that a change of code changed no result: builds `urbanray` at a baseline revision (in
+# a git worktree under build/), runs the same jobs on every bundled example with it and with
+# this tree's build, and compares every file they wrote byte for byte. The one exception is
+# summary.json's "time_s" (wall-clock seconds, different on every run), which is removed from
+# both before comparing; everything else in summary.json must match.
+#
+# The jobs, per scene of examples/: `run` (every output file), `viewfactors`, `patches`,
+# `info --json`, and for scenes with cameras `render` of the visual mode and of the surface
+# temperature from the run.
+#
+# Usage: scripts/check-results-unchanged.sh BASELINE_REVISION
+#   (builds the release preset of this tree first, unless URBANRAY_SKIP_BUILD=1)
+# Exit code 0: every file identical; 1: a difference (listed).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+baseline="${1:?usage: scripts/check-results-unchanged.sh BASELINE_REVISION}"
+revision=$(git rev-parse --verify "$baseline^{commit}")
+root=$PWD
+work="$root/build/results-unchanged"
+tree="$work/baseline-src"
+
+[ "${URBANRAY_SKIP_BUILD:-0}" = 1 ] || bash scripts/build.sh release
+current="$root/build/release/apps/urbanray/urbanray"
+
+# The baseline's program, built once per revision.
+if [ "$(git -C "$tree" rev-parse HEAD 2>/dev/null || true)" != "$revision" ]; then
+  git worktree remove --force "$tree" 2>/dev/null || rm -rf "$tree"
+  git worktree prune
+  git worktree add --detach "$tree" "$revision" >/dev/null
+fi
+cmake -S "$tree" -B "$work/baseline-build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DURBANRAY_BUILD_TESTS=OFF -DURBANRAY_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$work/baseline-build" --target urbanray -j 2 >/dev/null
+previous="$work/baseline-build/apps/urbanray/urbanray"
+
+# jobs PROGRAM OUTPUT_FOLDER: every job on every example, outputs under OUTPUT_FOLDER.
+jobs() {
+  local program="$1" out="$2"
+  rm -rf "$out"
+  mkdir -p "$out"
+  for scene in examples/*/*.xml; do
+    local name
+    name=$(echo "${scene#examples/}" | tr '/' '_')
+    name="${name%.xml}"
+    "$program" info "$scene" --json >"$out/$name.info.json"
+    "$program" patches "$scene" -o "$out/$name.patches.csv" >/dev/null
+    "$program" viewfactors "$scene" --out "$out/$name.viewfactors" >/dev/null
+    if grep -q "<time " "$scene"; then
+      "$program" run "$scene" --out "$out/$name.run" >/dev/null
+      local camera
+      camera=$(grep -o '<camera name="[^"]*"' "$scene" | head -1 | sed 's/.*name="//; s/"$//' || true)
+      if [ -n "$camera" ]; then
+        "$program" render "$scene" --camera "$camera" --size 320x180 \
+          -o "$out/$name.visual.png" >/dev/null
+        "$program" render "$scene" --camera "$camera" --size 320x180 --mode temperature \
+          --run "$out/$name.run" -o "$out/$name.temperature.png" >/dev/null
+      fi
+    fi
+  done
+  # Wall-clock times differ on every run: drop them from summary.json.
+  find "$out" -name summary.json -print0 | while IFS= read -r -d '' summary; do
+    python3 - "$summary" <<'EOF'
+import json, sys
+path = sys.argv[1]
+with open(path) as f:
+    summary = json.load(f, object_pairs_hook=dict)
+summary.pop("time_s", None)
+with open(path + ".without-times", "w") as f:
+    json.dump(summary, f, indent=2)
+EOF
+    rm "$summary"
+  done
+}
+
+echo "baseline $revision: $previous"
+jobs "$previous" "$work/baseline-out"
+echo "this tree: $current"
+jobs "$current" "$work/current-out"
+
+files=$(cd "$work/baseline-out" && find . -type f | sort)
+if diff -r -q "$work/baseline-out" "$work/current-out"; then
+  echo "identical: $(echo "$files" | wc -l) files (summary.json without time_s)"
+else
+  echo "results differ from $revision (files above)" >&2
+  exit 1
+fi
