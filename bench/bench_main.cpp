@@ -21,7 +21,9 @@ using urbanray::bench::BM_Interface_WallRays_Occluded;
 
 // With --benchmark_repetitions: the least time, the one least disturbed by other load on a
 // shared machine (compare the least of each pair).
-double least(const std::vector<double>& values) { return *std::min_element(values.begin(), values.end()); }
+double least(const std::vector<double>& values) {
+  return *std::min_element(values.begin(), values.end());
+}
 
 void add(const char* name, void (*function)(benchmark::State&), long building_count) {
   // Multithreaded inside each call: wall-clock time is the measure.
@@ -34,7 +36,8 @@ void add(const char* name, void (*function)(benchmark::State&), long building_co
 
 using urbanray::bench::ViewFactorSampling;
 
-void add_view_factors(const char* name, void (*function)(benchmark::State&), const ViewFactorSampling& c) {
+void add_view_factors(const char* name, void (*function)(benchmark::State&),
+                      const ViewFactorSampling& c) {
   benchmark::RegisterBenchmark(name, function)
       ->Args({c.building_count, c.sample_grid_n, c.rays_per_point})
       ->ArgNames({"buildings", "grid", "rays"})

@@ -17,15 +17,15 @@
 #include <vector>
 
 #include "materials/building_type_registry.h"
-#include "noon_forcing.h"
 #include "materials/material_properties.h"
 #include "mesh/element.h"
 #include "mesh/mesh.h"
+#include "noon_forcing.h"
 #include "radiation/element_surfaces.h"
 #include "radiation/longwave.h"
+#include "radiation/longwave_model.h"
 #include "radiation/shortwave.h"
 #include "radiation/shortwave_model.h"
-#include "radiation/longwave_model.h"
 #include "radiation/sky_patch_radiance.h"
 #include "rt/ray_tracer_factory.h"
 #include "sky/forcing.h"
@@ -117,7 +117,8 @@ void BM_MaterialDetail_Elements(benchmark::State& state) {
     n = elements.elements.size();
     benchmark::DoNotOptimize(elements.elements.data());
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * city().mesh.patches.size()));
+  state.SetItemsProcessed(
+      static_cast<std::int64_t>(state.iterations() * city().mesh.patches.size()));
   state.counters["elements"] = static_cast<double>(n);
 }
 
@@ -164,7 +165,8 @@ void BM_MaterialDetail_Radiation(benchmark::State& state) {
                                    std::span<const Vec3>(&sun, 1))
           .fraction;
   std::vector<double> per_dni(n);
-  viewfactor::SpecularSunReflection(p.view_factors.samples, p.elements, p.surfaces.specular_reflectance)
+  viewfactor::SpecularSunReflection(p.view_factors.samples, p.elements,
+                                    p.surfaces.specular_reflectance)
       .trace(*city().tracer, sun, per_dni);
   const double ground_albedo = materials::material_properties(city().scene.ground->material).albedo;
   const radiation::ShortwaveSky sky = radiation::shortwave_sky(
@@ -177,7 +179,8 @@ void BM_MaterialDetail_Radiation(benchmark::State& state) {
   std::vector<double> direct(n), diffuse(n), reflected(n), absorbed(n), outgoing(n), mirrored(n);
   std::vector<double> temperature_K(n, 300.0), incoming(n, 0.0), emitted(n, 0.0);
   for (auto _ : state) {
-    shortwave.solve(sky, sunlit, {direct, diffuse, reflected, absorbed, outgoing, mirrored}, per_dni);
+    shortwave.solve(sky, sunlit, {direct, diffuse, reflected, absorbed, outgoing, mirrored},
+                    per_dni);
     longwave.solve(longwave_sky, temperature_K, incoming, emitted);
     benchmark::DoNotOptimize(absorbed.data());
   }
@@ -186,9 +189,17 @@ void BM_MaterialDetail_Radiation(benchmark::State& state) {
 }
 
 BENCHMARK(BM_MaterialDetail_Elements)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MaterialDetail_ViewFactors)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MaterialDetail_ViewFactors)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_MaterialDetail_SunStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_MaterialDetail_Radiation)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MaterialDetail_Radiation)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace urbanray::bench

@@ -35,12 +35,12 @@
 #include <vector>
 
 #include "core/check.h"
-#include "noon_forcing.h"
 #include "energy/energy_balance_model.h"
 #include "materials/material_catalog.h"
 #include "materials/material_properties.h"
 #include "mesh/element.h"
 #include "mesh/mesh.h"
+#include "noon_forcing.h"
 #include "radiation/element_surfaces.h"
 #include "radiation/longwave.h"
 #include "radiation/longwave_model.h"
@@ -142,9 +142,7 @@ struct PhysicsCity {
     return {state.values(direct), state.values(diffuse), state.values(reflected),
             state.values(absorbed), state.values(shortwave_outgoing)};
   }
-  simulation::StepContext step_context() const {
-    return {0, 1, kStep_s, &forcing.front(), false};
-  }
+  simulation::StepContext step_context() const { return {0, 1, kStep_s, &forcing.front(), false}; }
 };
 
 // The view factors' arrays: sparse factors (CSR), sky view and beyond-domain fractions with
@@ -177,8 +175,8 @@ std::unique_ptr<PhysicsCity> build_city(long element_target) {
   auto city = std::make_unique<PhysicsCity>();
 
   // Step 1: geometry, one element per patch, the ray tracer.
-  city->scene = support::make_random_box_city(building_count_for(element_target), kSeed,
-                                              kPatchSize_m);
+  city->scene =
+      support::make_random_box_city(building_count_for(element_target), kSeed, kPatchSize_m);
   city->mesh = mesh::build_mesh(city->scene);
   city->elements = mesh::one_element_per_patch(city->mesh);
   city->tracer = rt::make_ray_tracer(rt::default_backend(), city->mesh);
@@ -202,9 +200,10 @@ std::unique_ptr<PhysicsCity> build_city(long element_target) {
 
   // Step 3: the skies of the step (per step and independent of the element count).
   const materials::MaterialId ground = city->scene.ground->material;
-  city->shortwave_sky = radiation::shortwave_sky(forcing, radiation::DiffuseSkyModel::perez,
-                                                 radiation::TregenzaSkyQuadrature(sky::tregenza_patches()),
-                                                 materials::material_properties(ground).albedo);
+  city->shortwave_sky =
+      radiation::shortwave_sky(forcing, radiation::DiffuseSkyModel::perez,
+                               radiation::TregenzaSkyQuadrature(sky::tregenza_patches()),
+                               materials::material_properties(ground).albedo);
   city->longwave_sky =
       radiation::longwave_sky(forcing, materials::material_properties(ground).emissivity);
 
@@ -295,10 +294,12 @@ void report(benchmark::State& state, const PhysicsCity& city, double shortwave_s
   state.counters["elements"] = n;
   state.counters["factor_entries"] = static_cast<double>(city.view_factors.factors.entry_count());
   if (shortwave_sweeps > 0.0) {
-    state.counters["sw_sweeps"] = benchmark::Counter(shortwave_sweeps, benchmark::Counter::kAvgIterations);
+    state.counters["sw_sweeps"] =
+        benchmark::Counter(shortwave_sweeps, benchmark::Counter::kAvgIterations);
   }
   if (longwave_sweeps > 0.0) {
-    state.counters["lw_sweeps"] = benchmark::Counter(longwave_sweeps, benchmark::Counter::kAvgIterations);
+    state.counters["lw_sweeps"] =
+        benchmark::Counter(longwave_sweeps, benchmark::Counter::kAvgIterations);
   }
   state.counters["B_per_el_vf_held"] = static_cast<double>(city.view_factor_bytes) / n;
   state.counters["B_per_el_vf_used"] = static_cast<double>(city.view_factor_used_bytes) / n;
@@ -315,7 +316,8 @@ void BM_Shortwave_Step(benchmark::State& state) {
   const std::span<const double> sunlit = city.simulation->state().values(city.sunlit);
   double sweeps = 0.0;
   for (auto _ : state) {
-    const radiation::ExchangeResult result = city.shortwave->solve(city.shortwave_sky, sunlit, fields);
+    const radiation::ExchangeResult result =
+        city.shortwave->solve(city.shortwave_sky, sunlit, fields);
     UR_CHECK(result.converged, "the shortwave reflections converge");
     sweeps += result.iterations;
     benchmark::DoNotOptimize(fields.absorbed_W_m2.data());
@@ -353,8 +355,7 @@ void BM_EnergyBalance_Step(benchmark::State& state) {
   const simulation::StepContext step = city.step_context();
   for (auto _ : state) {
     city.energy->step(*city.simulation, step);
-    benchmark::DoNotOptimize(
-        city.simulation->state().values(city.surface_temperature).data());
+    benchmark::DoNotOptimize(city.simulation->state().values(city.surface_temperature).data());
   }
   report(state, city, 0.0, 0.0);
 }
@@ -372,7 +373,8 @@ void BM_PhysicsStep(benchmark::State& state) {
   double longwave_sweeps = 0.0;
   for (auto _ : state) {
     // The pipeline's order: shortwave, longwave from the last step's temperatures, balance.
-    const radiation::ExchangeResult sw = city.shortwave->solve(city.shortwave_sky, sunlit, shortwave);
+    const radiation::ExchangeResult sw =
+        city.shortwave->solve(city.shortwave_sky, sunlit, shortwave);
     const radiation::ExchangeResult lw =
         city.longwave->solve(city.longwave_sky, temperature_K, incoming, outgoing);
     UR_CHECK(sw.converged && lw.converged, "the exchange solves converge");

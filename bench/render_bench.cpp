@@ -13,7 +13,8 @@
 // shadow_rays per frame. Time is wall-clock (the renderer is parallel inside each call); CPU is
 // the whole process's CPU time (all threads), which other load on the machine disturbs less.
 // URBANRAY_BENCH_THREADS=n caps TBB at n threads; URBANRAY_BENCH_IMAGES=dir writes each
-// benchmark's last frame to dir/<name>.png (to look at, or to compare two builds' pictures). docs/rendering.md ("Speed") has the numbers.
+// benchmark's last frame to dir/<name>.png (to look at, or to compare two builds' pictures).
+// docs/rendering.md ("Speed") has the numbers.
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
@@ -101,7 +102,8 @@ struct City {
 void assign_types(scene::Scene& scene) {
   const materials::BuildingTypeRegistry& types = materials::BuildingTypeRegistry::standard();
   std::vector<scene::CityBuilding> buildings(scene.buildings.size());
-  for (std::size_t b = 0; b < buildings.size(); ++b) buildings[b].height_m = scene.buildings[b].height_m;
+  for (std::size_t b = 0; b < buildings.size(); ++b)
+    buildings[b].height_m = scene.buildings[b].height_m;
   std::vector<scene::CityGenre> genres(types.size());
   for (std::size_t g = 0; g < genres.size(); ++g) {
     genres[g].genre = g;
@@ -110,7 +112,8 @@ void assign_types(scene::Scene& scene) {
   const scene::CityAssignment assignment = scene::assign_city(buildings, genres, kSeed);
   scene.building_types = &types;
   for (std::size_t b = 0; b < scene.buildings.size(); ++b) {
-    const materials::BuildingTypeId id{static_cast<std::uint16_t>(*assignment.genre_of_building[b])};
+    const materials::BuildingTypeId id{
+        static_cast<std::uint16_t>(*assignment.genre_of_building[b])};
     scene.buildings[b].building_type = id;
     scene.buildings[b].wall_material = types.type(id).base_material;
     scene.buildings[b].roof_material = types.type(id).roof_material;
@@ -126,7 +129,8 @@ const City& city(std::size_t building_count) {
     assign_types(c->scene);
     c->mesh = mesh::build_mesh(c->scene);
     c->tracer = rt::make_ray_tracer(rt::default_backend(), c->mesh);
-    c->merged_tracer = rt::make_ray_tracer(rt::default_backend(), c->mesh, rt::PrimitiveSet::merged);
+    c->merged_tracer =
+        rt::make_ray_tracer(rt::default_backend(), c->mesh, rt::PrimitiveSet::merged);
     c->merged_primitives = mesh::merge_primitives(c->mesh).primitives.size();
     c->elements = mesh::one_element_per_patch(c->mesh);
     c->element_values.reserve(c->elements.elements.size());
@@ -151,7 +155,8 @@ render::Camera camera_over(const City& c, int width, int height) {
 }
 
 // The frame to dir/<mode>_<w>x<h>_<buildings>.png when URBANRAY_BENCH_IMAGES=dir is set.
-void keep_image(const benchmark::State& state, const std::string& mode, const materials::Image& image) {
+void keep_image(const benchmark::State& state, const std::string& mode,
+                const materials::Image& image) {
   const char* dir = std::getenv("URBANRAY_BENCH_IMAGES");
   if (dir == nullptr) return;
   const std::string name = mode + "_" + std::to_string(state.range(0)) + "x" +
@@ -165,8 +170,8 @@ void time_frames(benchmark::State& state, const std::string& mode, CountingRayTr
                  const Render& render) {
   counter.reset(true);
   render();
-  const double hit_share =
-      static_cast<double>(counter.hits()) / static_cast<double>(std::max<std::size_t>(1, counter.intersected()));
+  const double hit_share = static_cast<double>(counter.hits()) /
+                           static_cast<double>(std::max<std::size_t>(1, counter.intersected()));
   counter.reset(false);
   materials::Image image;
   for (auto _ : state) {
@@ -209,8 +214,9 @@ void BM_Render_Field(benchmark::State& state) {
   settings.seed = kSeed;
   settings.label = "height";
   settings.unit = "m";
-  time_frames(state, "field", counter,
-              [&] { return renderer.render_field(camera, c.element_values, c.elements, settings); });
+  time_frames(state, "field", counter, [&] {
+    return renderer.render_field(camera, c.element_values, c.elements, settings);
+  });
 }
 
 void add(const char* name, void (*function)(benchmark::State&), long width, long height,
@@ -221,7 +227,8 @@ void add(const char* name, void (*function)(benchmark::State&), long width, long
       ->UseRealTime()
       ->MeasureProcessCPUTime()
       // With --benchmark_repetitions: the least time, the one least disturbed by other load.
-      ->ComputeStatistics("min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); })
+      ->ComputeStatistics(
+          "min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); })
       ->Unit(benchmark::kMillisecond);
 }
 

@@ -84,7 +84,8 @@ void BM_ViewFactors_Sampling(benchmark::State& state) {
   const viewfactor::ViewFactorSettings settings = settings_of(sampling);
   std::uint64_t rays = 0;
   for (auto _ : state) {
-    const auto result = viewfactor::compute_view_factors(city.mesh, elements, tracer, settings, kSeed);
+    const auto result =
+        viewfactor::compute_view_factors(city.mesh, elements, tracer, settings, kSeed);
     rays += result.rays_traced;
     benchmark::DoNotOptimize(result.sky.sky_view_factor.data());
   }

@@ -26,8 +26,7 @@ void add_info_command(CLI::App& app, CommandAction& action) {
       const auto scene = scene::load_scene(options->scene_path);
       const auto mesh = mesh::build_mesh(scene);
       const auto summary = output::summarize(scene, mesh);
-      std::cout << (options->json ? output::summary_json(summary)
-                                  : output::summary_text(summary));
+      std::cout << (options->json ? output::summary_json(summary) : output::summary_text(summary));
     };
   });
 }

@@ -19,9 +19,10 @@ void add_patches_command(CLI::App& app, CommandAction& action) {
   auto options = std::make_shared<Options>();
   auto* command = app.add_subcommand("patches", "Write the patch table of a scene as CSV");
   command->add_option("scene", options->scene_path, "Scene file (XML, version 1)")->required();
-  command->add_option("-o,--output", options->output_path,
-                      "CSV file: patch_id,building_id,surface,face_id,cx_m,cy_m,cz_m,nx,ny,nz,"
-                      "area_m2,material")
+  command
+      ->add_option("-o,--output", options->output_path,
+                   "CSV file: patch_id,building_id,surface,face_id,cx_m,cy_m,cz_m,nx,ny,nz,"
+                   "area_m2,material")
       ->required();
   command->callback([options, &action] {
     action = [options] {

@@ -20,11 +20,11 @@
 #include "apps/urbanray/progress_bar.h"
 #include "apps/urbanray/render_camera.h"
 #include "apps/urbanray/render_inputs.h"
-#include "render/render_mode.h"
 #include "apps/urbanray/render_time.h"
 #include "apps/urbanray/run_pipeline.h"
 #include "core/input_error.h"
 #include "core/number_parsing.h"
+#include "render/render_mode.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
 
@@ -55,7 +55,6 @@ render::ValueRange parse_range(std::string_view text) {
   }
   return {*min, *max};
 }
-
 
 // "sun elevation 53.2 deg, azimuth 181.4 deg", or that it is night.
 std::string describe_sun(const Vec3& sun) {
@@ -107,7 +106,9 @@ void add_render_command(CLI::App& app, CommandAction& action) {
       ->needs(eye_option);
   command->add_option("--size", options->camera.size,
                       "Image size WIDTHxHEIGHT in pixels (default: the camera's, or 1280x720)");
-  command->add_option("--mode", options->mode, "What the picture shows: " + render::render_mode_names())
+  command
+      ->add_option("--mode", options->mode,
+                   "What the picture shows: " + render::render_mode_names())
       ->check(
           CLI::IsMember({"visual", "temperature", "shortwave", "longwave", "sky_view", "sunlit"}))
       ->capture_default_str();
@@ -146,8 +147,8 @@ void add_render_command(CLI::App& app, CommandAction& action) {
       const bool period_range = options->range == "period";
       if (options->range) {
         if (!is_field_mode(mode)) {
-          throw InputError("--range: only for the false-colour modes (" + render::render_mode_names() +
-                           " but visual); --mode is visual");
+          throw InputError("--range: only for the false-colour modes (" +
+                           render::render_mode_names() + " but visual); --mode is visual");
         }
         if (!period_range) range = parse_range(*options->range);
       }

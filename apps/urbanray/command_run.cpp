@@ -37,38 +37,47 @@ void add_run_command(CLI::App& app, CommandAction& action) {
   command->add_option("--out", options->output_directory, "Folder for the results")->required();
   auto* epw = command->add_option("--epw", options->epw_path,
                                   "Weather from this EPW file instead of the scene's <weather>");
-  command->add_option("--umep", options->umep_path,
-                      "Weather from this UMEP met file instead of the scene's <weather>")
+  command
+      ->add_option("--umep", options->umep_path,
+                   "Weather from this UMEP met file instead of the scene's <weather>")
       ->excludes(epw);
   const scene::PhysicsSettings defaults;
   const auto default_text = [](auto value) { return " (default " + std::to_string(value) + ")"; };
-  command->add_option("--sample-grid", options->sample_grid_n,
-                      "Sample points per patch: an N x N stratified grid" +
-                          default_text(defaults.sample_grid_n))
+  command
+      ->add_option("--sample-grid", options->sample_grid_n,
+                   "Sample points per patch: an N x N stratified grid" +
+                       default_text(defaults.sample_grid_n))
       ->check(CLI::Range(1, 64));
-  command->add_option("--rays-per-point", options->rays_per_point,
-                      "Cosine-weighted hemisphere rays per sample point" +
-                          default_text(defaults.rays_per_point))
+  command
+      ->add_option("--rays-per-point", options->rays_per_point,
+                   "Cosine-weighted hemisphere rays per sample point" +
+                       default_text(defaults.rays_per_point))
       ->check(CLI::Range(1, 1 << 20));
-  command->add_option("--sensor-rays", options->sensor_rays,
-                      "Cosine-weighted rays per sensor plane" + default_text(defaults.sensor_rays))
+  command
+      ->add_option("--sensor-rays", options->sensor_rays,
+                   "Cosine-weighted rays per sensor plane" + default_text(defaults.sensor_rays))
       ->check(CLI::Range(1, 1 << 24));
   command->add_option("--sky", options->sky, "Diffuse sky radiance: perez (default) or isotropic")
       ->check(CLI::IsMember({"perez", "isotropic"}));
-  command->add_option("--below-horizon", options->below_horizon,
-                      "What rays that leave the domain below the horizon see: ground (default, "
-                      "the open ground beyond the domain) or sky")
+  command
+      ->add_option("--below-horizon", options->below_horizon,
+                   "What rays that leave the domain below the horizon see: ground (default, "
+                   "the open ground beyond the domain) or sky")
       ->check(CLI::IsMember({"ground", "sky"}));
-  command->add_option("--spin-up-days", options->spin_up_days,
-                      "Repeats of the first day before the period, so results do not depend "
-                      "on the initial temperatures" + default_text(defaults.spin_up_days))
+  command
+      ->add_option("--spin-up-days", options->spin_up_days,
+                   "Repeats of the first day before the period, so results do not depend "
+                   "on the initial temperatures" +
+                       default_text(defaults.spin_up_days))
       ->check(CLI::Range(0, 30));
-  command->add_option("--indoor-temperature", options->indoor_temperature_C,
-                      "Indoor air temperature behind walls and roofs, C (default 20)")
+  command
+      ->add_option("--indoor-temperature", options->indoor_temperature_C,
+                   "Indoor air temperature behind walls and roofs, C (default 20)")
       ->check(CLI::Range(-50.0, 60.0));
-  command->add_option("--deep-soil-temperature", options->deep_soil_temperature_C,
-                      "Soil temperature 1 m below the ground, C (default: the period's mean air "
-                      "temperature)")
+  command
+      ->add_option("--deep-soil-temperature", options->deep_soil_temperature_C,
+                   "Soil temperature 1 m below the ground, C (default: the period's mean air "
+                   "temperature)")
       ->check(CLI::Range(-50.0, 60.0));
   // A flag function, not add_flag on the optional: CLI11 would set the optional to false
   // when neither flag is given, hiding the scene's <settings material_detail>.
@@ -90,14 +99,15 @@ void add_run_command(CLI::App& app, CommandAction& action) {
       if (options->sensor_rays) physics.sensor_rays = *options->sensor_rays;
       if (options->spin_up_days) physics.spin_up_days = *options->spin_up_days;
       if (options->sky) {
-        physics.sky = *options->sky == "isotropic" ? scene::DiffuseSky::isotropic
-                                                   : scene::DiffuseSky::perez;
+        physics.sky =
+            *options->sky == "isotropic" ? scene::DiffuseSky::isotropic : scene::DiffuseSky::perez;
       }
       if (options->below_horizon) {
         physics.below_horizon = *options->below_horizon == "sky" ? scene::BelowHorizonMiss::sky
                                                                  : scene::BelowHorizonMiss::ground;
       }
-      if (options->indoor_temperature_C) physics.indoor_temperature_C = *options->indoor_temperature_C;
+      if (options->indoor_temperature_C)
+        physics.indoor_temperature_C = *options->indoor_temperature_C;
       if (options->deep_soil_temperature_C) {
         physics.deep_soil_temperature_C = *options->deep_soil_temperature_C;
       }
@@ -106,12 +116,15 @@ void add_run_command(CLI::App& app, CommandAction& action) {
       run.material_detail = options->material_detail.value_or(scene.settings.material_detail);
       const FileLocation command_line{"command line", 0, 0};
       if (!options->epw_path.empty()) {
-        run.weather = sky::WeatherSource{sky::WeatherSourceKind::epw, options->epw_path, {}, command_line};
+        run.weather =
+            sky::WeatherSource{sky::WeatherSourceKind::epw, options->epw_path, {}, command_line};
       } else if (!options->umep_path.empty()) {
-        run.weather = sky::WeatherSource{sky::WeatherSourceKind::umep, options->umep_path, {}, command_line};
+        run.weather =
+            sky::WeatherSource{sky::WeatherSourceKind::umep, options->umep_path, {}, command_line};
       }
       RunPipeline pipeline(std::move(scene), run);
-      for (const auto& warning : pipeline.warnings()) std::cerr << "urbanray: warning: " << warning << "\n";
+      for (const auto& warning : pipeline.warnings())
+        std::cerr << "urbanray: warning: " << warning << "\n";
       RunTiming timing;
       timing.setup_s = std::chrono::duration<double>(Clock::now() - start).count();
       {

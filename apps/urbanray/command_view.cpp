@@ -42,26 +42,34 @@ void add_view_command(CLI::App& app, CommandAction& action) {
   command->add_option("--run", options->run_directory,
                       "Fields from this finished `urbanray run` output folder (default: the "
                       "geometry only: visual and sky_view)");
-  auto* camera_option = command->add_option("--camera", options->camera.name,
-                                     "A <camera> of the scene, by name (default: its first, or an "
-                                     "overview)");
+  auto* camera_option =
+      command->add_option("--camera", options->camera.name,
+                          "A <camera> of the scene, by name (default: its first, or an "
+                          "overview)");
   auto* eye = command->add_option("--eye", options->camera.eye, "Camera position X,Y,Z in metres");
   camera_option->excludes(eye);
-  command->add_option("--look-at", options->camera.look_at, "The point X,Y,Z the camera orbits (with --eye)")
+  command
+      ->add_option("--look-at", options->camera.look_at,
+                   "The point X,Y,Z the camera orbits (with --eye)")
       ->needs(eye);
-  command->add_option("--fov", options->camera.fov_deg, "Vertical field of view in degrees (with --eye)")
+  command
+      ->add_option("--fov", options->camera.fov_deg,
+                   "Vertical field of view in degrees (with --eye)")
       ->needs(eye);
   command->add_option("--size", options->camera.size,
                       "Window size WIDTHxHEIGHT in pixels (default: the camera's, or 1280x720)");
-  command->add_option("--mode", options->mode, "The mode to start in: " + render::render_mode_names())
-      ->check(CLI::IsMember({"visual", "temperature", "shortwave", "longwave", "sky_view", "sunlit"}))
+  command
+      ->add_option("--mode", options->mode, "The mode to start in: " + render::render_mode_names())
+      ->check(
+          CLI::IsMember({"visual", "temperature", "shortwave", "longwave", "sky_view", "sunlit"}))
       ->capture_default_str();
   command->add_option("--screenshot", options->screenshot,
                       "Screenshots (S, F12) go to this PNG (default ./urbanray-view-<n>.png)");
   command->add_option("--frames", options->frames, "Render N frames, save a screenshot and exit")
       ->check(CLI::Range(1, 1 << 20));
-  command->add_option("--max-samples", options->max_samples,
-                      "Samples per pixel a still view converges to")
+  command
+      ->add_option("--max-samples", options->max_samples,
+                   "Samples per pixel a still view converges to")
       ->check(CLI::Range(1, 1 << 16))
       ->capture_default_str();
   add_backend_option(*command, options->backend);
@@ -74,8 +82,10 @@ void add_view_command(CLI::App& app, CommandAction& action) {
       const render::RenderMode mode = *render::render_mode_from_string(options->mode);
       const bool with_run = !options->run_directory.empty();
       if (!with_run && render::is_field_mode(mode) && mode != render::RenderMode::sky_view) {
-        throw InputError("--mode " + options->mode + ": needs --run DIR, the output folder of a finished "
-                         "`urbanray run` of the scene; without one the viewer shows visual and sky_view");
+        throw InputError(
+            "--mode " + options->mode +
+            ": needs --run DIR, the output folder of a finished "
+            "`urbanray run` of the scene; without one the viewer shows visual and sky_view");
       }
       scene::Scene scene = scene::load_scene(options->scene_path);
       if (options->camera.name || options->camera.eye) camera_from_options(scene, options->camera);
@@ -94,22 +104,25 @@ void add_view_command(CLI::App& app, CommandAction& action) {
       const render::Camera camera = view_camera(inputs->scene(), inputs->mesh(), options->camera);
       const RenderInputsViewSource source(*inputs);
       viewer::ViewState view{.mode = mode, .step = 0, .material_detail = inputs->material_detail()};
-      if (!inputs->steps().empty()) view.step = static_cast<int>(default_step(inputs->step_times(), location));
+      if (!inputs->steps().empty())
+        view.step = static_cast<int>(default_step(inputs->step_times(), location));
 
       // Step 3: the window.
       const render::Renderer renderer(inputs->mesh(), inputs->render_tracer());
       viewer::ViewerSession session(renderer, source, camera, view, options->max_samples);
-      viewer::WindowOptions window{.width = camera.width,
-                                   .height = camera.height,
-                                   .title = "urbanray view: " + inputs->scene().name,
-                                   .frames = options->frames,
-                                   .screenshot = options->screenshot
-                                                     ? std::optional<std::filesystem::path>(*options->screenshot)
-                                                     : std::nullopt};
-      std::cout << "urbanray view: " << inputs->scene().name << ", " << source.step_count() << " step"
-                << (source.step_count() == 1 ? "" : "s") << "; left drag orbits, right drag pans, scroll "
-                << "zooms; M or 1-6 mode, Left/Right time, D detail, S screenshot, R reset, Esc quits"
-                << std::endl;
+      viewer::WindowOptions window{
+          .width = camera.width,
+          .height = camera.height,
+          .title = "urbanray view: " + inputs->scene().name,
+          .frames = options->frames,
+          .screenshot = options->screenshot
+                            ? std::optional<std::filesystem::path>(*options->screenshot)
+                            : std::nullopt};
+      std::cout
+          << "urbanray view: " << inputs->scene().name << ", " << source.step_count() << " step"
+          << (source.step_count() == 1 ? "" : "s") << "; left drag orbits, right drag pans, scroll "
+          << "zooms; M or 1-6 mode, Left/Right time, D detail, S screenshot, R reset, Esc quits"
+          << std::endl;
       viewer::run_viewer_window(session, window);
     };
   });

@@ -35,16 +35,18 @@ void add_viewfactors_command(CLI::App& app, CommandAction& action) {
   auto* command = app.add_subcommand(
       "viewfactors", "Compute sky view factors and patch-to-patch view factors of a scene");
   command->add_option("scene", options->scene_path, "Scene file (XML, version 1)")->required();
-  command->add_option("--out", options->output_directory,
-                      "Folder for patches.csv and viewfactors.csv")
+  command
+      ->add_option("--out", options->output_directory, "Folder for patches.csv and viewfactors.csv")
       ->required();
-  command->add_option("--sample-grid", options->sample_grid_n,
-                      "Sample points per patch: an N x N stratified grid (default: the scene's "
-                      "<physics sample_grid_n>, 4)")
+  command
+      ->add_option("--sample-grid", options->sample_grid_n,
+                   "Sample points per patch: an N x N stratified grid (default: the scene's "
+                   "<physics sample_grid_n>, 4)")
       ->check(CLI::Range(1, 64));
-  command->add_option("--rays-per-point", options->rays_per_point,
-                      "Cosine-weighted hemisphere rays per sample point (default: the scene's "
-                      "<physics rays_per_point>, 64)")
+  command
+      ->add_option("--rays-per-point", options->rays_per_point,
+                   "Cosine-weighted hemisphere rays per sample point (default: the scene's "
+                   "<physics rays_per_point>, 64)")
       ->check(CLI::Range(1, 1 << 20));
   add_backend_option(*command, options->backend);
   command->callback([options, &action] {

@@ -22,7 +22,9 @@ void require_png_location(const std::filesystem::path& file, const std::string& 
   require_writable_file_location(file);
   std::string extension = file.extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (extension != ".png") throw InputError(option + " " + file.string() + ": expected a .png file name (a PNG is written)");
+  if (extension != ".png")
+    throw InputError(option + " " + file.string() +
+                     ": expected a .png file name (a PNG is written)");
 }
 
 void prepare_output_directory(const std::filesystem::path& directory) {
@@ -32,8 +34,7 @@ void prepare_output_directory(const std::filesystem::path& directory) {
   std::error_code error;
   std::filesystem::create_directories(directory, error);
   if (error) {
-    throw InputError("--out " + directory.string() + ": cannot create folder: " +
-                     error.message());
+    throw InputError("--out " + directory.string() + ": cannot create folder: " + error.message());
   }
 }
 

@@ -35,8 +35,9 @@ struct RenderInputs::OwnGeometry {
 namespace {
 
 // The step field modes in the order of RenderInputs::step_values_.
-constexpr std::array<render::RenderMode, 4> kStepFieldModes{render::RenderMode::temperature, render::RenderMode::shortwave,
-                                                    render::RenderMode::longwave, render::RenderMode::sunlit};
+constexpr std::array<render::RenderMode, 4> kStepFieldModes{
+    render::RenderMode::temperature, render::RenderMode::shortwave, render::RenderMode::longwave,
+    render::RenderMode::sunlit};
 
 std::size_t step_field_index(render::RenderMode mode) {
   for (std::size_t i = 0; i < kStepFieldModes.size(); ++i) {
@@ -298,7 +299,8 @@ std::unique_ptr<RenderInputs> RenderInputs::simulate(
   inputs->mesh_ = &pipeline.mesh();
   inputs->elements_ = &pipeline.elements();
   inputs->tracer_ = &pipeline.tracer();
-  inputs->render_tracer_ = rt::make_ray_tracer(options.backend, pipeline.mesh(), rt::PrimitiveSet::merged);
+  inputs->render_tracer_ =
+      rt::make_ray_tracer(options.backend, pipeline.mesh(), rt::PrimitiveSet::merged);
   inputs->material_detail_ = options.material_detail;
   if (options.material_detail)
     inputs->patch_elements_ = mesh::one_element_per_patch(pipeline.mesh());
@@ -351,14 +353,16 @@ const std::vector<double>& RenderInputs::sky_view() const {
   return sky_view_;
 }
 
-std::span<const double> RenderInputs::element_values(render::RenderMode mode, std::size_t step) const {
+std::span<const double> RenderInputs::element_values(render::RenderMode mode,
+                                                     std::size_t step) const {
   UR_CHECK(has_field(mode), "the inputs have the mode's field");
   if (mode == render::RenderMode::sky_view) return sky_view();
   UR_CHECK(step < step_values_.size(), "a step of the inputs");
   return step_values_[step][step_field_index(mode)];
 }
 
-FieldValues RenderInputs::field(render::RenderMode mode, std::size_t step, bool material_detail) const {
+FieldValues RenderInputs::field(render::RenderMode mode, std::size_t step,
+                                bool material_detail) const {
   const render::FieldDescription description = field_description(mode);
   FieldValues field{std::string(description.label), std::string(description.unit), nullptr, {}};
   const std::span<const double> values = element_values(mode, step);

@@ -15,8 +15,8 @@
 //
 //   auto inputs = RenderInputs::from_run(scene::load_scene(path), run_dir, backend);
 //   const std::size_t k = default_step(inputs->step_times(), inputs->scene().location);
-//   const FieldValues field = inputs->field(render::RenderMode::temperature, k, /*material_detail=*/true);
-//   render::Renderer renderer(inputs->mesh(), inputs->render_tracer());
+//   const FieldValues field = inputs->field(render::RenderMode::temperature, k,
+//   /*material_detail=*/true); render::Renderer renderer(inputs->mesh(), inputs->render_tracer());
 //   renderer.render_field(camera, field.values, *field.elements, {.label = field.label, ...});
 //
 // Material detail: elements() is the physics' table (one element per material of a patch's
@@ -45,12 +45,12 @@
 #include <string>
 #include <vector>
 
-#include "render/render_mode.h"
 #include "apps/urbanray/run_pipeline.h"
 #include "core/vec.h"
 #include "mesh/element.h"
 #include "mesh/mesh.h"
 #include "render/field_settings.h"
+#include "render/render_mode.h"
 #include "rt/ray_tracer.h"
 #include "scene/scene.h"
 #include "sky/local_time.h"

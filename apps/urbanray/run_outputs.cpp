@@ -27,7 +27,8 @@ std::vector<output::ElementFieldView> recorded_fields(const FieldRecorder& recor
                                                       std::size_t r) {
   std::vector<output::ElementFieldView> fields;
   for (std::size_t c = 0; c < recorder.columns().size(); ++c) {
-    fields.push_back({recorder.columns()[c].name, recorder.columns()[c].unit, recorder.values(r, c)});
+    fields.push_back(
+        {recorder.columns()[c].name, recorder.columns()[c].unit, recorder.values(r, c)});
   }
   return fields;
 }
@@ -59,7 +60,8 @@ std::string run_summary_json(const RunPipeline& pipeline, const RunTiming& timin
     sum_svf_stderr += vf.sky.sky_view_stderr[e];
     max_beyond = std::max(max_beyond, vf.sky.beyond_domain_fraction[e]);
   }
-  for (const double se : vf.factors.factor_stderr) max_factor_stderr = std::max(max_factor_stderr, se);
+  for (const double se : vf.factors.factor_stderr)
+    max_factor_stderr = std::max(max_factor_stderr, se);
   double max_sensor_stderr = 0.0;
   for (const viewfactor::PointView& view : pipeline.sensor_model().views()) {
     max_sensor_stderr = std::max(max_sensor_stderr, view.sky_view_stderr);
@@ -98,14 +100,16 @@ std::string run_summary_json(const RunPipeline& pipeline, const RunTiming& timin
       {"sample_grid_n", pipeline.view_factor_model().settings().sample_grid_n},
       {"rays_per_point", pipeline.view_factor_model().settings().rays_per_point},
       {"max_sky_view_factor_stderr", max_svf_stderr},
-      {"mean_sky_view_factor_stderr", elements ? sum_svf_stderr / static_cast<double>(elements) : 0.0},
+      {"mean_sky_view_factor_stderr",
+       elements ? sum_svf_stderr / static_cast<double>(elements) : 0.0},
       {"max_element_factor_stderr", max_factor_stderr},
       {"max_beyond_domain_fraction", max_beyond},
       {"sensor_rays_per_plane", pipeline.options().sensor_rays},
       {"max_sensor_sky_view_factor_stderr", max_sensor_stderr},
   };
   json["radiation"] = {
-      {"sky_model", pipeline.options().sky == radiation::DiffuseSkyModel::perez ? "perez" : "isotropic"},
+      {"sky_model",
+       pipeline.options().sky == radiation::DiffuseSkyModel::perez ? "perez" : "isotropic"},
       {"shortwave_max_iterations", pipeline.shortwave_model().max_iterations()},
       {"shortwave_unconverged_steps", pipeline.shortwave_model().unconverged_steps()},
       {"longwave_max_iterations", pipeline.longwave_model().max_iterations()},
@@ -119,8 +123,9 @@ std::string run_summary_json(const RunPipeline& pipeline, const RunTiming& timin
   };
   // Building types: how many buildings have one, and how a <cityConfiguration> drew them.
   const scene::Scene& scene = pipeline.scene();
-  const auto typed = std::count_if(scene.buildings.begin(), scene.buildings.end(),
-                                   [](const scene::Building& b) { return b.building_type.has_value(); });
+  const auto typed =
+      std::count_if(scene.buildings.begin(), scene.buildings.end(),
+                    [](const scene::Building& b) { return b.building_type.has_value(); });
   json["building_types"] = {{"typed_buildings", typed}};
   if (scene.city && scene.building_types != nullptr) {
     nlohmann::ordered_json genres = nlohmann::ordered_json::array();

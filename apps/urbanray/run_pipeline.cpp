@@ -81,7 +81,8 @@ RunPipeline::RunPipeline(scene::Scene scene, const RunOptions& options)
       sky::compute_forcing(scene_.location.site(), *scene_.period, weather, &warnings_);
   const double step_s = scene_.period->step_min * 60.0;
   const auto steps_per_day = static_cast<std::size_t>(std::llround(86400.0 / step_s));
-  const std::size_t first_day_steps = std::min(period.size(), std::max<std::size_t>(1, steps_per_day));
+  const std::size_t first_day_steps =
+      std::min(period.size(), std::max<std::size_t>(1, steps_per_day));
   std::vector<sky::ForcingStep> forcing =
       with_spin_up(period, first_day_steps, options_.spin_up_days);
   const std::size_t spin_up_steps = forcing.size() - period.size();
@@ -103,19 +104,20 @@ RunPipeline::RunPipeline(scene::Scene scene, const RunOptions& options)
   }
 
   // Step 3: the models, in pipeline order.
-  simulation_ = std::make_unique<simulation::Simulation>(
-      mesh_, elements_.elements.size(), *tracer_, std::move(forcing), step_s, spin_up_steps);
+  simulation_ = std::make_unique<simulation::Simulation>(mesh_, elements_.elements.size(), *tracer_,
+                                                         std::move(forcing), step_s, spin_up_steps);
   surface_temperature_ = simulation_->state().add<double>("surface_temperature", "K", 0.0);
   const materials::MaterialId ground_material =
-      scene_.ground ? scene_.ground->material : materials::MaterialCatalog::builtin().default_ground();
+      scene_.ground ? scene_.ground->material
+                    : materials::MaterialCatalog::builtin().default_ground();
 
   view_factors_ = &simulation_->add(std::make_unique<viewfactor::ViewFactorModel>(
       elements_, options_.view_factors, scene_.settings.seed, surfaces_.specular_reflectance));
   radiation::ShortwaveSettings shortwave_settings;
   shortwave_settings.sky = options_.sky;
   shortwave_settings.beyond_domain_ground = ground_material;
-  shortwave_ = &simulation_->add(std::make_unique<radiation::ShortwaveModel>(
-      *view_factors_, surfaces_, shortwave_settings));
+  shortwave_ = &simulation_->add(
+      std::make_unique<radiation::ShortwaveModel>(*view_factors_, surfaces_, shortwave_settings));
   radiation::LongwaveSettings longwave_settings;
   longwave_settings.beyond_domain_ground = ground_material;
   longwave_ = &simulation_->add(std::make_unique<radiation::LongwaveModel>(
@@ -125,8 +127,7 @@ RunPipeline::RunPipeline(scene::Scene scene, const RunOptions& options)
   energy_settings.indoor_temperature_K = options_.indoor_temperature_C + 273.15;
   energy_settings.deep_soil_temperature_K = deep_soil_temperature_K;
   energy_ = &simulation_->add(std::make_unique<energy::EnergyBalanceModel>(
-      elements_, surface_temperature_, shortwave_->absorbed, longwave_->incoming,
-      energy_settings));
+      elements_, surface_temperature_, shortwave_->absorbed, longwave_->incoming, energy_settings));
 
   radiation::SensorSettings sensor_settings;
   sensor_settings.rays = options_.sensor_rays;

@@ -20,8 +20,10 @@ render::Camera overview_camera(const mesh::Mesh& mesh, int width, int height) {
            std::numeric_limits<double>::infinity()};
   Vec3 high = -low;
   for (const Vec3f& v : mesh.vertices) {
-    low = {std::min(low.x, double{v.x}), std::min(low.y, double{v.y}), std::min(low.z, double{v.z})};
-    high = {std::max(high.x, double{v.x}), std::max(high.y, double{v.y}), std::max(high.z, double{v.z})};
+    low = {std::min(low.x, double{v.x}), std::min(low.y, double{v.y}),
+           std::min(low.z, double{v.z})};
+    high = {std::max(high.x, double{v.x}), std::max(high.y, double{v.y}),
+            std::max(high.z, double{v.z})};
   }
   if (mesh.vertices.empty()) low = high = Vec3{};
   const Vec3 centre = (low + high) * 0.5;
@@ -32,12 +34,18 @@ render::Camera overview_camera(const mesh::Mesh& mesh, int width, int height) {
   const double half_horizontal = std::atan(std::tan(half_vertical) * aspect);
   const double distance_m = radius_m / std::sin(std::min(half_vertical, half_horizontal));
   const double azimuth = kOverviewAzimuth_deg * kDeg, dip = kOverviewDip_deg * kDeg;
-  const Vec3 forward{std::sin(azimuth) * std::cos(dip), std::cos(azimuth) * std::cos(dip), -std::sin(dip)};
-  return render::Camera{.eye = centre - forward * distance_m, .look_at = centre, .up = {0.0, 0.0, 1.0},
-                        .fov_deg = kOverviewFov_deg, .width = width, .height = height};
+  const Vec3 forward{std::sin(azimuth) * std::cos(dip), std::cos(azimuth) * std::cos(dip),
+                     -std::sin(dip)};
+  return render::Camera{.eye = centre - forward * distance_m,
+                        .look_at = centre,
+                        .up = {0.0, 0.0, 1.0},
+                        .fov_deg = kOverviewFov_deg,
+                        .width = width,
+                        .height = height};
 }
 
-render::Camera view_camera(const scene::Scene& scene, const mesh::Mesh& mesh, const CameraOptions& options) {
+render::Camera view_camera(const scene::Scene& scene, const mesh::Mesh& mesh,
+                           const CameraOptions& options) {
   if (options.name || options.eye) return camera_from_options(scene, options);
   if (!scene.cameras.empty()) {
     CameraOptions first = options;

@@ -13,7 +13,8 @@ namespace urbanray::cli {
 // With --camera or --eye given, camera_from_options; else the scene's first camera (with
 // --size's size when given), else overview_camera at --size (default 1280x720). Throws
 // InputError as camera_from_options does.
-render::Camera view_camera(const scene::Scene& scene, const mesh::Mesh& mesh, const CameraOptions& options);
+render::Camera view_camera(const scene::Scene& scene, const mesh::Mesh& mesh,
+                           const CameraOptions& options);
 
 // A camera that sees the whole mesh: looking north-north-east (azimuth 30 deg) and 35 deg down
 // at the centre of the mesh's bounding box, from where the box's bounding sphere fits the

@@ -43,13 +43,17 @@ render::ValueRange RenderInputsViewSource::range_of(render::RenderMode mode) con
   return range;
 }
 
-viewer::FieldView RenderInputsViewSource::field(render::RenderMode mode, int step, bool material_detail) const {
+viewer::FieldView RenderInputsViewSource::field(render::RenderMode mode, int step,
+                                                bool material_detail) const {
   UR_CHECK(inputs_.has_field(mode), "the viewer asks only for fields the inputs have");
   // sky_view does not change with the step (and a geometry has no steps).
-  const std::size_t index = mode == render::RenderMode::sky_view ? 0 : static_cast<std::size_t>(step);
-  if (!cached_ || cached_->mode != mode || cached_->step != index || cached_->material_detail != material_detail) {
+  const std::size_t index =
+      mode == render::RenderMode::sky_view ? 0 : static_cast<std::size_t>(step);
+  if (!cached_ || cached_->mode != mode || cached_->step != index ||
+      cached_->material_detail != material_detail) {
     cached_.reset();
-    cached_ = CachedField{mode, index, material_detail, inputs_.field(mode, index, material_detail)};
+    cached_ =
+        CachedField{mode, index, material_detail, inputs_.field(mode, index, material_detail)};
   }
   const FieldValues& values = cached_->values;
   return viewer::FieldView{.element_values = values.values,
@@ -57,8 +61,9 @@ viewer::FieldView RenderInputsViewSource::field(render::RenderMode mode, int ste
                            .label = values.label,
                            .unit = values.unit,
                            .range = range_of(mode),
-                           .colour_map = mode == render::RenderMode::temperature ? render::ColourMap::inferno
-                                                                         : render::ColourMap::viridis};
+                           .colour_map = mode == render::RenderMode::temperature
+                                             ? render::ColourMap::inferno
+                                             : render::ColourMap::viridis};
 }
 
 }  // namespace urbanray::cli

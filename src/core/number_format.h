@@ -1,5 +1,5 @@
-// Numbers in output files and messages: the shortest text that reads back to the same double, so output is
-// exact, deterministic and locale-independent.
+// Numbers in output files and messages: the shortest text that reads back to the same double, so
+// output is exact, deterministic and locale-independent.
 #pragma once
 
 #include <string>

@@ -40,12 +40,18 @@ using Vec3 = Vector3<double>;
 using Vec3f = Vector3<float>;
 
 template <typename T>
-constexpr T dot(const Vector2<T>& a, const Vector2<T>& b) { return a.x * b.x + a.y * b.y; }
+constexpr T dot(const Vector2<T>& a, const Vector2<T>& b) {
+  return a.x * b.x + a.y * b.y;
+}
 // z component of the 3-D cross product: twice the signed area of the triangle (0, a, b).
 template <typename T>
-constexpr T cross(const Vector2<T>& a, const Vector2<T>& b) { return a.x * b.y - a.y * b.x; }
+constexpr T cross(const Vector2<T>& a, const Vector2<T>& b) {
+  return a.x * b.y - a.y * b.x;
+}
 template <typename T>
-T length(const Vector2<T>& a) { return std::sqrt(dot(a, a)); }
+T length(const Vector2<T>& a) {
+  return std::sqrt(dot(a, a));
+}
 
 template <typename T>
 constexpr T dot(const Vector3<T>& a, const Vector3<T>& b) {
@@ -56,9 +62,13 @@ constexpr Vector3<T> cross(const Vector3<T>& a, const Vector3<T>& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 template <typename T>
-T length(const Vector3<T>& a) { return std::sqrt(dot(a, a)); }
+T length(const Vector3<T>& a) {
+  return std::sqrt(dot(a, a));
+}
 template <typename T>
-Vector3<T> normalize(const Vector3<T>& a) { return a / length(a); }
+Vector3<T> normalize(const Vector3<T>& a) {
+  return a / length(a);
+}
 
 inline Vec3f to_float(const Vec3& v) {
   return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};

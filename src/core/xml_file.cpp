@@ -17,8 +17,8 @@ std::string read_whole_file(const std::filesystem::path& path, std::string_view 
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw InputError(FileLocation{path.string()}, "cannot read the " + std::string(what) +
-                                                      ": no such file or no permission");
+    throw InputError(FileLocation{path.string()},
+                     "cannot read the " + std::string(what) + ": no such file or no permission");
   }
   std::ostringstream contents;
   contents << in.rdbuf();
@@ -79,8 +79,7 @@ FileLocation XmlFile::location_of(const pugi::xml_node& node) const {
 }
 
 FileLocation XmlFile::location_of_attribute(const pugi::xml_node& element,
-                                            std::string_view attribute_name,
-                                            int occurrence) const {
+                                            std::string_view attribute_name, int occurrence) const {
   const std::ptrdiff_t element_offset = element.offset_debug();
   if (element_offset < 0) return location_of(element);
   // Scan the start tag: name, then (blank* attribute-name blank* '=' blank* quoted-value)*.

@@ -39,8 +39,8 @@ class XmlFile {
   // attributes, so the start tag is scanned for the name. Falls back to the element's
   // location. `occurrence` 1 finds the second attribute of that name (pugixml accepts
   // repeated attributes; readers report them).
-  FileLocation location_of_attribute(const pugi::xml_node& element,
-                                     std::string_view attribute_name, int occurrence = 0) const;
+  FileLocation location_of_attribute(const pugi::xml_node& element, std::string_view attribute_name,
+                                     int occurrence = 0) const;
 
  private:
   void parse();

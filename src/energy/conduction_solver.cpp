@@ -26,7 +26,8 @@ std::vector<double> layer_cells(const Layer& layer, bool outer, double start_m,
     const auto n = static_cast<std::size_t>(layer.nodes);
     if (outer && r != 1.0) {
       const double first = t * (r - 1.0) / (std::pow(r, static_cast<double>(n)) - 1.0);
-      for (std::size_t i = 0; i < n; ++i) cells.push_back(first * std::pow(r, static_cast<double>(i)));
+      for (std::size_t i = 0; i < n; ++i)
+        cells.push_back(first * std::pow(r, static_cast<double>(i)));
     } else {
       cells.assign(n, t / static_cast<double>(n));
     }
@@ -52,9 +53,8 @@ std::vector<double> layer_cells(const Layer& layer, bool outer, double start_m,
 
 }  // namespace
 
-ConductionSolver::ConductionSolver(const Construction& construction,
-                                   double initial_temperature_K, InnerBoundary inner,
-                                   GridOptions grid)
+ConductionSolver::ConductionSolver(const Construction& construction, double initial_temperature_K,
+                                   InnerBoundary inner, GridOptions grid)
     : inner_(inner),
       initial_temperature_K_(initial_temperature_K),
       surface_temperature_K_(initial_temperature_K) {
@@ -72,8 +72,9 @@ ConductionSolver::ConductionSolver(const Construction& construction,
                      " m2K/W: expected 0 or more (infinity for an adiabatic inner side)");
   }
   if (!(grid.surface_cell_m > 0.0) || !(grid.growth_ratio >= 1.0) || !(grid.max_cell_m > 0.0)) {
-    throw InputError("conduction grid: expected surface_cell_m > 0, growth_ratio >= 1 and "
-                     "max_cell_m > 0");
+    throw InputError(
+        "conduction grid: expected surface_cell_m > 0, growth_ratio >= 1 and "
+        "max_cell_m > 0");
   }
 
   // Step 1: the cells, layer by layer, and each cell's conductivity.

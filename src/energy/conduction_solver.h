@@ -117,10 +117,10 @@ class ConductionSolver {
   double initial_temperature_K_;
   std::vector<double> dx_m_;
   std::vector<double> centres_m_;
-  std::vector<double> capacity_J_m2K_;   // rho c dx per cell
-  std::vector<double> conductance_W_m2K_;  // between cell i and i+1 (size n-1)
-  double surface_conductance_W_m2K_ = 0.0;  // surface node to first centre, 2k/dx
-  double inner_conductance_W_m2K_ = 0.0;    // last centre to the inner temperature
+  std::vector<double> capacity_J_m2K_;       // rho c dx per cell
+  std::vector<double> conductance_W_m2K_;    // between cell i and i+1 (size n-1)
+  double surface_conductance_W_m2K_ = 0.0;   // surface node to first centre, 2k/dx
+  double inner_conductance_W_m2K_ = 0.0;     // last centre to the inner temperature
   double last_half_resistance_m2K_W_ = 0.0;  // last centre to the inner face
   std::vector<double> temperature_K_;
   double surface_temperature_K_;

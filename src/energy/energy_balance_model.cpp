@@ -91,7 +91,8 @@ void EnergyBalanceModel::step(simulation::Simulation& simulation,
   const std::span<double> inner = state.values(inner_flux);
   const std::span<double> closure = state.values(residual);
   const double air_K = step.forcing->air_temperature_C + 273.15;
-  const double convection_W_m2K = exterior_convection_W_m2K(std::max(0.0, step.forcing->wind_speed_m_s));
+  const double convection_W_m2K =
+      exterior_convection_W_m2K(std::max(0.0, step.forcing->wind_speed_m_s));
 
   const double largest = tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, solvers_.size(), 256), 0.0,

@@ -60,11 +60,11 @@ class EnergyBalanceModel final : public simulation::Model {
   // Bytes held per element by the conduction solvers (grids, temperatures, work arrays).
   std::size_t solver_bytes() const;
 
-  simulation::Field<double> net_radiation;   // W/m2, positive into the surface
-  simulation::Field<double> sensible_heat;   // W/m2, positive away from the surface
-  simulation::Field<double> storage;         // W/m2, heat stored in the construction
-  simulation::Field<double> inner_flux;      // W/m2, leaving the construction at its inner side
-  simulation::Field<double> residual;        // W/m2, the closure of the balance
+  simulation::Field<double> net_radiation;  // W/m2, positive into the surface
+  simulation::Field<double> sensible_heat;  // W/m2, positive away from the surface
+  simulation::Field<double> storage;        // W/m2, heat stored in the construction
+  simulation::Field<double> inner_flux;     // W/m2, leaving the construction at its inner side
+  simulation::Field<double> residual;       // W/m2, the closure of the balance
 
  private:
   const mesh::ElementTable& elements_;

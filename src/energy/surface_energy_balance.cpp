@@ -35,19 +35,20 @@ double newton_surface_temperature(const SurfaceForcing& f, const SurfaceResponse
   double t_K = start_K > 0.0 ? start_K : f.air_temperature_K;
   for (iterations = 1; iterations <= kMaxIterations; ++iterations) {
     const Fluxes fluxes = surface_fluxes(f, t_K);
-    const double residual = fluxes.net_radiation_W_m2 - fluxes.sensible_heat_W_m2 -
-                            conduction.flux_W_m2(t_K);
+    const double residual =
+        fluxes.net_radiation_W_m2 - fluxes.sensible_heat_W_m2 - conduction.flux_W_m2(t_K);
     // dF/dT = -(4 eps sigma T^3 + h + g) < 0: the linearised radiation, convection and the
     // step's surface conductance.
     const double slope = -(4.0 * f.emissivity * kStefanBoltzmann_W_m2_K4 * t_K * t_K * t_K +
                            f.convection_coefficient_W_m2K + conduction.conductance_W_m2K);
-    UR_CHECK(slope < 0.0, "the surface loses heat as it warms (some emission, convection "
-                          "or conduction)");
+    UR_CHECK(slope < 0.0,
+             "the surface loses heat as it warms (some emission, convection "
+             "or conduction)");
     const double next_K = t_K - residual / slope;
     // Stop on a small residual, or once the update is at round-off (a tolerance below what
     // double precision can resolve at this T).
-    const bool converged = std::abs(residual) < 0.1 * tolerance_W_m2 ||
-                           std::abs(next_K - t_K) <= 1e-13 * t_K;
+    const bool converged =
+        std::abs(residual) < 0.1 * tolerance_W_m2 || std::abs(next_K - t_K) <= 1e-13 * t_K;
     t_K = next_K;
     if (converged) return t_K;
   }
@@ -57,16 +58,14 @@ double newton_surface_temperature(const SurfaceForcing& f, const SurfaceResponse
 
 }  // namespace
 
-SurfaceBalance solve_surface_energy_balance(const SurfaceForcing& forcing,
-                                            ConductionSolver& solver, double dt_s,
-                                            double tolerance_W_m2) {
+SurfaceBalance solve_surface_energy_balance(const SurfaceForcing& forcing, ConductionSolver& solver,
+                                            double dt_s, double tolerance_W_m2) {
   check_forcing(forcing);
   const double stored_before_J_m2 = solver.stored_energy_J_m2();
   SurfaceBalance out;
   // Step 1: the conduction step as a function of T_s, then Newton on T_s.
   const SurfaceResponse response = solver.surface_response(dt_s);
-  const double t_K = newton_surface_temperature(forcing, response,
-                                                solver.surface_temperature_K(),
+  const double t_K = newton_surface_temperature(forcing, response, solver.surface_temperature_K(),
                                                 tolerance_W_m2, out.iterations);
   // Step 2: commit the conduction step at that surface temperature, and report the fluxes
   // the committed step actually carries.
@@ -82,8 +81,8 @@ SurfaceBalance solve_surface_energy_balance(const SurfaceForcing& forcing,
   return out;
 }
 
-SurfaceBalance solve_insulated_surface_balance(const SurfaceForcing& forcing,
-                                               double first_guess_K, double tolerance_W_m2) {
+SurfaceBalance solve_insulated_surface_balance(const SurfaceForcing& forcing, double first_guess_K,
+                                               double tolerance_W_m2) {
   check_forcing(forcing);
   SurfaceBalance out;
   const double t_K = newton_surface_temperature(forcing, SurfaceResponse{}, first_guess_K,

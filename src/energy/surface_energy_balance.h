@@ -17,7 +17,6 @@
 
 namespace urbanray::energy {
 
-
 struct SurfaceForcing {
   double absorbed_shortwave_W_m2 = 0.0;
   double incoming_longwave_W_m2 = 0.0;  // L_in, of which eps is absorbed (Kirchhoff)
@@ -39,9 +38,8 @@ struct SurfaceBalance {
 
 // Solves the balance for one step of dt_s and advances the solver by that step. Newton
 // stops once |residual| < tolerance_W_m2 (checked against the committed step).
-SurfaceBalance solve_surface_energy_balance(const SurfaceForcing& forcing,
-                                            ConductionSolver& solver, double dt_s,
-                                            double tolerance_W_m2 = 1e-3);
+SurfaceBalance solve_surface_energy_balance(const SurfaceForcing& forcing, ConductionSolver& solver,
+                                            double dt_s, double tolerance_W_m2 = 1e-3);
 
 // The same balance for a perfect insulator with no heat capacity (no conduction):
 // eps sigma T^4 + h (T - T_air) = K_abs + eps L_in. first_guess_K starts Newton.

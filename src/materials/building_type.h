@@ -30,7 +30,7 @@ struct BuildingTypeId {
 struct WallProperties {
   double window_width_m = 0.0;
   double window_height_m = 0.0;
-  double window_gap_m = 0.0;    // between neighbouring windows of a floor
+  double window_gap_m = 0.0;  // between neighbouring windows of a floor
   double floor_height_m = 0.0;
   double window_fraction = 0.0;    // share of the face width given to the row of windows
   double edge_gap_fraction = 0.0;  // share left at the two ends of the face together

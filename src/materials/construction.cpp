@@ -7,9 +7,7 @@
 
 namespace urbanray::materials {
 
-double Layer::diffusivity_m2_s() const {
-  return conductivity_W_mK / heat_capacity_J_m3K();
-}
+double Layer::diffusivity_m2_s() const { return conductivity_W_mK / heat_capacity_J_m3K(); }
 
 double Layer::heat_capacity_J_m3K() const { return density_kg_m3 * specific_heat_J_kgK; }
 
@@ -30,8 +28,8 @@ void require_positive(double value, std::string_view construction, std::size_t i
                       const char* attribute, const char* unit) {
   if (std::isfinite(value) && value > 0.0) return;
   throw InputError("construction \"" + std::string(construction) + "\", layer " +
-                   std::to_string(index + 1) + " (counted from the outside): " + attribute +
-                   " = " + std::to_string(value) + "; expected a positive number of " + unit);
+                   std::to_string(index + 1) + " (counted from the outside): " + attribute + " = " +
+                   std::to_string(value) + "; expected a positive number of " + unit);
 }
 }  // namespace
 

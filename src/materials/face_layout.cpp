@@ -121,12 +121,13 @@ FaceLayout::SkinSample FaceLayout::skin_at(Vec2 face_uv_m) const {
   const auto hit = locate_window(wall, windows_per_floor_, floors_, first_window_u_m_, face_uv_m);
   if (!hit) {
     // The base texture tiles in metres.
-    return SkinSample{Skin::base, Vec2{face_uv_m.x / type_->base_tile_m.x, face_uv_m.y / type_->base_tile_m.y}};
+    return SkinSample{Skin::base,
+                      Vec2{face_uv_m.x / type_->base_tile_m.x, face_uv_m.y / type_->base_tile_m.y}};
   }
   // The window texture is stretched over the (unclipped) window: the thesis' xTexCord =
   // (perc_width - perc_min_quantity) / actual_win_len, likewise for the height.
-  return SkinSample{Skin::window,
-                    Vec2{hit->offset_m.x / wall.window_width_m, hit->offset_m.y / wall.window_height_m}};
+  return SkinSample{Skin::window, Vec2{hit->offset_m.x / wall.window_width_m,
+                                       hit->offset_m.y / wall.window_height_m}};
 }
 
 LayoutSample FaceLayout::at(Vec2 face_uv_m) const {

@@ -88,9 +88,8 @@ const MaterialDatabase& MaterialDatabase::standard() {
         if (!directories.empty()) directories += ", ";
         directories += directory.string();
       }
-      throw InputError("no materials.xml on the resource search path (" + directories +
-                       "); set " + kResourceDirVariable +
-                       " to the folder of urbanray's shipped resources");
+      throw InputError("no materials.xml on the resource search path (" + directories + "); set " +
+                       kResourceDirVariable + " to the folder of urbanray's shipped resources");
     }
     MaterialDatabase read_database = read(files);
     for (const RequiredMaterial& required : kRequiredMaterials) {

@@ -27,9 +27,9 @@ struct Material {
   // Shortwave passing through into the building (glazing); albedo + transmittance <= 1, and
   // the surface absorbs the rest, 1 - albedo - transmittance.
   double transmittance = 0.0;
-  Construction construction;      // layers from the exposed surface inward
-  std::string source;             // the citation for albedo, emissivity and diffuse fraction
-  FileLocation where;             // the <material> element
+  Construction construction;  // layers from the exposed surface inward
+  std::string source;         // the citation for albedo, emissivity and diffuse fraction
+  FileLocation where;         // the <material> element
 };
 
 class MaterialDatabase {

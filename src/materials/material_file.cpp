@@ -23,9 +23,8 @@ bool is_valid_name(std::string_view name) {
   const auto is_letter = [](char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); };
   const auto is_digit = [](char c) { return c >= '0' && c <= '9'; };
   if (name.empty() || !is_letter(name.front())) return false;
-  return std::all_of(name.begin(), name.end(), [&](char c) {
-    return is_letter(c) || is_digit(c) || c == '_' || c == '-';
-  });
+  return std::all_of(name.begin(), name.end(),
+                     [&](char c) { return is_letter(c) || is_digit(c) || c == '_' || c == '-'; });
 }
 
 // [low, high], or (low, high] when low_open.
@@ -146,8 +145,8 @@ std::vector<Material> read_materials(const XmlFile& file) {
   const std::vector<pugi::xml_node> nodes = reader.children("material");
   reader.finish();
   if (trim_blanks(version.value) != kVersion) {
-    throw InputError(version.where, version.label + ": unsupported version; supported: " +
-                                        std::string(kVersion));
+    throw InputError(version.where,
+                     version.label + ": unsupported version; supported: " + std::string(kVersion));
   }
   if (nodes.empty()) {
     throw InputError(reader.location(),

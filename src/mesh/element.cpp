@@ -75,62 +75,64 @@ ElementTable detailed_elements(const Mesh& mesh, int samples_per_side) {
   // Step 1, in parallel: each patch's elements (patch ids fill `patch_id`; ids are set in
   // step 2). A patch's samples are independent of every other patch's.
   std::vector<std::vector<Element>> of_patch(patch_count);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, patch_count, 64),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-    std::vector<MaterialTally> tallies;
-    std::vector<std::uint16_t> sample_material(n * n);  // tally index of each sample
-    for (std::size_t p = range.begin(); p != range.end(); ++p) {
-      const Patch& patch = mesh.patches[p];
-      std::vector<Element>& out = of_patch[p];
-      const materials::FaceLayout& layout = mesh.faces[patch.face_id].layout;
-      if (layout.is_uniform()) {
-        out.push_back({0, patch.id, patch.material, 1.0, patch.area_m2, cell_centre(patch)});
-        continue;
-      }
-      // Layouts with windows are on walls, whose patches fill their grid cells (walls are
-      // rectangles cut on the cell grid), so the cell's centres are all on the patch.
-      const Vec2 lo = patch.cell.min_m;
-      const Vec2 size = patch.cell.max_m - patch.cell.min_m;
-      const auto sample_uv = [&](std::size_t column, std::size_t row) {
-        return Vec2{lo.x + (static_cast<double>(column) + 0.5) * inv_n * size.x,
-                    lo.y + (static_cast<double>(row) + 0.5) * inv_n * size.y};
-      };
-      tallies.clear();
-      for (std::size_t row = 0; row < n; ++row) {
-        for (std::size_t column = 0; column < n; ++column) {
-          const Vec2 uv = sample_uv(column, row);
-          const materials::MaterialId material = layout.at(uv).material;
-          std::size_t t = 0;
-          while (t < tallies.size() && !(tallies[t].material == material)) ++t;
-          if (t == tallies.size()) tallies.push_back({material, 0, {0.0, 0.0}});
-          ++tallies[t].count;
-          tallies[t].sum = tallies[t].sum + uv;
-          sample_material[row * n + column] = static_cast<std::uint16_t>(t);
-        }
-      }
-      const double total = static_cast<double>(n * n);
-      for (std::size_t t = 0; t < tallies.size(); ++t) {
-        // The element's own sample nearest its centroid (a ring's centroid may lie outside it).
-        const Vec2 centroid = tallies[t].sum * (1.0 / static_cast<double>(tallies[t].count));
-        Vec2 inside = centroid;
-        double best = -1.0;
-        for (std::size_t k = 0; k < n * n; ++k) {
-          if (sample_material[k] != t) continue;
-          const Vec2 d = sample_uv(k % n, k / n) - centroid;
-          const double distance2 = d.x * d.x + d.y * d.y;
-          if (best < 0.0 || distance2 < best) {
-            best = distance2;
-            inside = sample_uv(k % n, k / n);
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, patch_count, 64),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        std::vector<MaterialTally> tallies;
+        std::vector<std::uint16_t> sample_material(n * n);  // tally index of each sample
+        for (std::size_t p = range.begin(); p != range.end(); ++p) {
+          const Patch& patch = mesh.patches[p];
+          std::vector<Element>& out = of_patch[p];
+          const materials::FaceLayout& layout = mesh.faces[patch.face_id].layout;
+          if (layout.is_uniform()) {
+            out.push_back({0, patch.id, patch.material, 1.0, patch.area_m2, cell_centre(patch)});
+            continue;
           }
+          // Layouts with windows are on walls, whose patches fill their grid cells (walls are
+          // rectangles cut on the cell grid), so the cell's centres are all on the patch.
+          const Vec2 lo = patch.cell.min_m;
+          const Vec2 size = patch.cell.max_m - patch.cell.min_m;
+          const auto sample_uv = [&](std::size_t column, std::size_t row) {
+            return Vec2{lo.x + (static_cast<double>(column) + 0.5) * inv_n * size.x,
+                        lo.y + (static_cast<double>(row) + 0.5) * inv_n * size.y};
+          };
+          tallies.clear();
+          for (std::size_t row = 0; row < n; ++row) {
+            for (std::size_t column = 0; column < n; ++column) {
+              const Vec2 uv = sample_uv(column, row);
+              const materials::MaterialId material = layout.at(uv).material;
+              std::size_t t = 0;
+              while (t < tallies.size() && !(tallies[t].material == material)) ++t;
+              if (t == tallies.size()) tallies.push_back({material, 0, {0.0, 0.0}});
+              ++tallies[t].count;
+              tallies[t].sum = tallies[t].sum + uv;
+              sample_material[row * n + column] = static_cast<std::uint16_t>(t);
+            }
+          }
+          const double total = static_cast<double>(n * n);
+          for (std::size_t t = 0; t < tallies.size(); ++t) {
+            // The element's own sample nearest its centroid (a ring's centroid may lie outside it).
+            const Vec2 centroid = tallies[t].sum * (1.0 / static_cast<double>(tallies[t].count));
+            Vec2 inside = centroid;
+            double best = -1.0;
+            for (std::size_t k = 0; k < n * n; ++k) {
+              if (sample_material[k] != t) continue;
+              const Vec2 d = sample_uv(k % n, k / n) - centroid;
+              const double distance2 = d.x * d.x + d.y * d.y;
+              if (best < 0.0 || distance2 < best) {
+                best = distance2;
+                inside = sample_uv(k % n, k / n);
+              }
+            }
+            const double fraction = static_cast<double>(tallies[t].count) / total;
+            out.push_back(
+                {0, patch.id, tallies[t].material, fraction, fraction * patch.area_m2, inside});
+          }
+          std::sort(out.begin(), out.end(), [](const Element& a, const Element& b) {
+            return a.material.index < b.material.index;
+          });
         }
-        const double fraction = static_cast<double>(tallies[t].count) / total;
-        out.push_back({0, patch.id, tallies[t].material, fraction, fraction * patch.area_m2, inside});
-      }
-      std::sort(out.begin(), out.end(), [](const Element& a, const Element& b) {
-        return a.material.index < b.material.index;
       });
-    }
-  });
 
   // Step 2: concatenate in patch order and number the elements.
   ElementTable table;

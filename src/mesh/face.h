@@ -52,9 +52,9 @@ struct FaceOutline {
 struct Face {
   std::uint32_t id = 0;
   SurfaceKind kind = SurfaceKind::wall;
-  std::optional<int> building_id;           // walls and roofs
+  std::optional<int> building_id;              // walls and roofs
   std::optional<std::uint32_t> surface_index;  // free surfaces: index into Scene::surfaces
-  materials::MaterialId material;  // the base material (the whole face with detail off)
+  materials::MaterialId material;              // the base material (the whole face with detail off)
   // What the face is made of at each (u, v): windows of its building's type on walls, else
   // uniformly `material`.
   materials::FaceLayout layout;

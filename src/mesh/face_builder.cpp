@@ -175,9 +175,9 @@ std::vector<Face> build_faces(const scene::Scene& scene) {
       if (building.building_type && scene.building_types != nullptr) {
         // The wall between the windows is the building's wall material: the type's base
         // material unless the building names its own (scene-format.md).
-        faces.back().layout = materials::FaceLayout::windowed(
-            scene.building_types->type(*building.building_type), faces.back().extent_m,
-            building.wall_material);
+        faces.back().layout =
+            materials::FaceLayout::windowed(scene.building_types->type(*building.building_type),
+                                            faces.back().extent_m, building.wall_material);
       }
     }
     faces.push_back(roof_face(building));
@@ -188,7 +188,8 @@ std::vector<Face> build_faces(const scene::Scene& scene) {
   if (scene.ground) faces.push_back(ground_face(scene));
   for (std::size_t i = 0; i < faces.size(); ++i) {
     faces[i].id = static_cast<std::uint32_t>(i);
-    if (faces[i].layout.is_uniform()) faces[i].layout = materials::FaceLayout::uniform(faces[i].material);
+    if (faces[i].layout.is_uniform())
+      faces[i].layout = materials::FaceLayout::uniform(faces[i].material);
   }
   return faces;
 }

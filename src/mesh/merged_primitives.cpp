@@ -104,7 +104,8 @@ void merge_face(const Mesh& mesh, std::uint32_t face_id, std::uint32_t first_pat
         const std::uint32_t row_start = whole[at(column, r)];
         // The rectangle's cells in a row are consecutive patches (patch_at relies on it).
         for (std::uint32_t c = column; c < end_column; ++c) {
-          UR_CHECK(whole[at(c, r)] == row_start + (c - column), "a row's whole cells are consecutive patches");
+          UR_CHECK(whole[at(c, r)] == row_start + (c - column),
+                   "a row's whole cells are consecutive patches");
           whole[at(c, r)] = kNone;
         }
         merged.first_patch_of_row.push_back(row_start);
@@ -112,12 +113,16 @@ void merge_face(const Mesh& mesh, std::uint32_t face_id, std::uint32_t first_pat
       // The corners are the mesh's own: vertex k of the corner cells' quads (counter-clockwise
       // from the lower-left corner, mesh.h).
       const auto corner = [&](std::uint32_t c, std::uint32_t r, int k) {
-        const std::uint32_t patch = merged.first_patch_of_row[rectangle.first_row + (r - row)] + (c - column);
-        return vertex(mesh.primitives[mesh.patches[patch].first_primitive][static_cast<std::size_t>(k)]);
+        const std::uint32_t patch =
+            merged.first_patch_of_row[rectangle.first_row + (r - row)] + (c - column);
+        return vertex(
+            mesh.primitives[mesh.patches[patch].first_primitive][static_cast<std::size_t>(k)]);
       };
       merged.primitives.push_back({corner(column, row, 0), corner(end_column - 1, row, 1),
-                                   corner(end_column - 1, end_row - 1, 2), corner(column, end_row - 1, 3)});
-      UR_CHECK(merged.rectangles.size() < MergedPrimitives::kRectangleTarget, "fewer than 2^31 rectangles");
+                                   corner(end_column - 1, end_row - 1, 2),
+                                   corner(column, end_row - 1, 3)});
+      UR_CHECK(merged.rectangles.size() < MergedPrimitives::kRectangleTarget,
+               "fewer than 2^31 rectangles");
       merged.primitive_target.push_back(MergedPrimitives::kRectangleTarget +
                                         static_cast<std::uint32_t>(merged.rectangles.size()));
       merged.primitive_face.push_back(face_id);
@@ -131,7 +136,8 @@ void merge_face(const Mesh& mesh, std::uint32_t face_id, std::uint32_t first_pat
     if (is_whole_cell(patch)) continue;
     for (std::uint32_t k = 0; k < patch.primitive_count; ++k) {
       const auto& quad = mesh.primitives[patch.first_primitive + k];
-      merged.primitives.push_back({vertex(quad[0]), vertex(quad[1]), vertex(quad[2]), vertex(quad[3])});
+      merged.primitives.push_back(
+          {vertex(quad[0]), vertex(quad[1]), vertex(quad[2]), vertex(quad[3])});
       merged.primitive_target.push_back(p);
       merged.primitive_face.push_back(face_id);
     }

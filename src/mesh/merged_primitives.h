@@ -36,7 +36,7 @@ struct MergedPrimitives {
   // (target - kRectangleTarget) of `rectangles`.
   static constexpr std::uint32_t kRectangleTarget = std::uint32_t{1} << 31;
 
-  std::vector<Vec3f> vertices;                          // world coordinates
+  std::vector<Vec3f> vertices;                           // world coordinates
   std::vector<std::array<std::uint32_t, 4>> primitives;  // as Mesh::primitives
   // Per primitive: the patch of a kept primitive, or kRectangleTarget + its rectangle's index.
   std::vector<std::uint32_t> primitive_target;

@@ -20,9 +20,9 @@ namespace urbanray::mesh {
 struct Mesh {
   std::vector<Face> faces;
   std::vector<Patch> patches;
-  std::vector<Vec3f> vertices;                          // world coordinates
+  std::vector<Vec3f> vertices;                           // world coordinates
   std::vector<std::array<std::uint32_t, 4>> primitives;  // indices into vertices
-  std::vector<std::uint32_t> primitive_patch;           // primitive -> patch id
+  std::vector<std::uint32_t> primitive_patch;            // primitive -> patch id
 
   // Triangles the primitives represent: 2 per quad, 1 per quad with v2 == v3.
   std::size_t triangle_count() const;

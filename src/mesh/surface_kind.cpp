@@ -5,14 +5,10 @@ namespace urbanray::mesh {
 
 std::string_view to_string(SurfaceKind kind) {
   switch (kind) {
-    case SurfaceKind::wall:
-      return "wall";
-    case SurfaceKind::roof:
-      return "roof";
-    case SurfaceKind::ground:
-      return "ground";
-    case SurfaceKind::free:
-      return "free";
+    case SurfaceKind::wall: return "wall";
+    case SurfaceKind::roof: return "roof";
+    case SurfaceKind::ground: return "ground";
+    case SurfaceKind::free: return "free";
   }
   return "unknown";
 }

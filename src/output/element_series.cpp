@@ -16,8 +16,7 @@ constexpr std::string_view kFixedHeader = "time,element,patch,surface_kind";
 constexpr std::size_t kFixedColumns = 4;
 
 constexpr mesh::SurfaceKind kSurfaceKinds[] = {mesh::SurfaceKind::wall, mesh::SurfaceKind::roof,
-                                               mesh::SurfaceKind::ground,
-                                               mesh::SurfaceKind::free};
+                                               mesh::SurfaceKind::ground, mesh::SurfaceKind::free};
 
 struct CsvField {
   std::string_view text;
@@ -50,8 +49,7 @@ std::vector<ElementSeriesColumn> standard_element_series_columns() {
           {"sunlit_fraction", ""}};
 }
 
-ElementSeriesWriter::ElementSeriesWriter(const mesh::Mesh& mesh,
-                                         const mesh::ElementTable& elements,
+ElementSeriesWriter::ElementSeriesWriter(const mesh::Mesh& mesh, const mesh::ElementTable& elements,
                                          std::vector<ElementSeriesColumn> columns)
     : columns_(std::move(columns)) {
   header_ = kFixedHeader;
@@ -179,9 +177,9 @@ ElementSeriesTable parse_element_series(std::string_view text, const std::string
     for (std::size_t i : {std::size_t{1}, std::size_t{2}}) {
       const auto id = parse_uint64(fields[i].text);
       if (!id || *id > UINT32_MAX) {
-        throw InputError(at(fields[i].column),
-                         std::string(i == 1 ? "element" : "patch") +
-                             ": expected a non-negative integer id, got " + quoted(fields[i].text));
+        throw InputError(at(fields[i].column), std::string(i == 1 ? "element" : "patch") +
+                                                   ": expected a non-negative integer id, got " +
+                                                   quoted(fields[i].text));
       }
       (i == 1 ? table.element : table.patch).push_back(static_cast<std::uint32_t>(*id));
     }
@@ -206,7 +204,7 @@ ElementSeriesTable parse_element_series(std::string_view text, const std::string
   }
   if (line_number == 0) {
     throw InputError(FileLocation{path, 1, 1}, "element series: empty file; expected the header " +
-                                                    std::string(kFixedHeader) + ",...");
+                                                   std::string(kFixedHeader) + ",...");
   }
   return table;
 }

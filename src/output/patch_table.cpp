@@ -1,13 +1,14 @@
 #include "output/patch_table.h"
 
-#include "materials/material_catalog.h"
 #include "core/number_format.h"
+#include "materials/material_catalog.h"
 
 namespace urbanray::output {
 
 std::string patch_table_csv(const mesh::Mesh& mesh) {
   const auto& catalog = materials::MaterialCatalog::builtin();
-  std::string csv = "patch_id,building_id,surface,face_id,cx_m,cy_m,cz_m,nx,ny,nz,area_m2,material\n";
+  std::string csv =
+      "patch_id,building_id,surface,face_id,cx_m,cy_m,cz_m,nx,ny,nz,area_m2,material\n";
   csv.reserve(csv.size() + mesh.patches.size() * 96);
   for (const auto& patch : mesh.patches) {
     csv += std::to_string(patch.id);

@@ -48,13 +48,11 @@ std::string summary_text(const SceneSummary& summary) {
   std::snprintf(areas, sizeof areas, "wall %.2f  roof %.2f  ground %.2f  free %.2f",
                 summary.area.wall_m2, summary.area.roof_m2, summary.area.ground_m2,
                 summary.area.free_m2);
-  return "scene      " + summary.name + "\n" +
-         "buildings  " + std::to_string(summary.buildings) + "\n" +
-         "faces      " + std::to_string(summary.faces) + "\n" +
-         "patches    " + std::to_string(summary.patches) + "\n" +
-         "triangles  " + std::to_string(summary.triangles) + "\n" +
-         "sensors    " + std::to_string(summary.sensors) + "\n" +
-         "area_m2    " + areas + "\n";
+  return "scene      " + summary.name + "\n" + "buildings  " + std::to_string(summary.buildings) +
+         "\n" + "faces      " + std::to_string(summary.faces) + "\n" + "patches    " +
+         std::to_string(summary.patches) + "\n" + "triangles  " +
+         std::to_string(summary.triangles) + "\n" + "sensors    " +
+         std::to_string(summary.sensors) + "\n" + "area_m2    " + areas + "\n";
 }
 
 }  // namespace urbanray::output

@@ -86,9 +86,9 @@ VtkPolyDataWriter::VtkPolyDataWriter(const mesh::Mesh& mesh, const mesh::Element
   UR_CHECK(mesh.primitives.size() * 4 <
                static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()),
            "the polygons' vertex count fits Int32");
-  UR_CHECK(mesh.vertices.size() <
-               static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()),
-           "the vertex count fits Int32");
+  UR_CHECK(
+      mesh.vertices.size() < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()),
+      "the vertex count fits Int32");
 
   // Step 1: the document's head, up to the piece.
   head_ =
@@ -102,10 +102,9 @@ VtkPolyDataWriter::VtkPolyDataWriter(const mesh::Mesh& mesh, const mesh::Element
   head_ += "\">\n";
 
   // Step 2: the cell arrays that do not change from step to step.
-  append_data_array(patch_arrays_, "Int32", kVtkPatchIdArray, 1, cell_count_, kValuesPerLine,
-                    [&](std::string& out, std::size_t cell) {
-                      append_integer(out, mesh.primitive_patch[cell]);
-                    });
+  append_data_array(
+      patch_arrays_, "Int32", kVtkPatchIdArray, 1, cell_count_, kValuesPerLine,
+      [&](std::string& out, std::size_t cell) { append_integer(out, mesh.primitive_patch[cell]); });
   append_data_array(patch_arrays_, "Int32", kVtkSurfaceKindArray, 1, cell_count_, kValuesPerLine,
                     [&](std::string& out, std::size_t cell) {
                       const auto kind = mesh.patches[mesh.primitive_patch[cell]].kind;
@@ -215,8 +214,8 @@ std::string vtk_pvd_xml(std::span<const PvdEntry> entries) {
 
 std::string vtk_step_file_name(std::size_t step_index) {
   std::array<char, 48> buffer{};
-  const int length = std::snprintf(buffer.data(), buffer.size(), "steps/step_%04zu.vtp",
-                                   step_index + 1);
+  const int length =
+      std::snprintf(buffer.data(), buffer.size(), "steps/step_%04zu.vtp", step_index + 1);
   UR_CHECK(length > 0 && static_cast<std::size_t>(length) < buffer.size(),
            "a step file name fits its buffer");
   return std::string(buffer.data(), static_cast<std::size_t>(length));

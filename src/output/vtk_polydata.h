@@ -46,9 +46,9 @@ class VtkPolyDataWriter {
   mesh::ElementTable elements_;
   std::size_t cell_count_ = 0;
   std::vector<std::uint32_t> cell_patch_;  // primitive -> patch
-  std::string head_;        // declaration, <VTKFile>, <PolyData>, <Piece ...>
-  std::string patch_arrays_;  // the patch_id and surface_kind DataArrays
-  std::string tail_;        // <Points>, <Polys>, and the closing tags
+  std::string head_;                       // declaration, <VTKFile>, <PolyData>, <Piece ...>
+  std::string patch_arrays_;               // the patch_id and surface_kind DataArrays
+  std::string tail_;                       // <Points>, <Polys>, and the closing tags
 };
 
 // One .vtp of a mesh with its fields: VtkPolyDataWriter(mesh, elements).xml(fields).

@@ -18,7 +18,8 @@ ElementSurfaces element_surfaces(const mesh::Mesh& mesh, const mesh::ElementTabl
         materials::material_properties(element.material);
     surfaces.normal.push_back(mesh.patches[element.patch_id].normal);
     surfaces.albedo.push_back(properties.albedo);
-    surfaces.specular_reflectance.push_back(properties.albedo * (1.0 - properties.diffuse_fraction));
+    surfaces.specular_reflectance.push_back(properties.albedo *
+                                            (1.0 - properties.diffuse_fraction));
     surfaces.transmittance.push_back(properties.transmittance);
     surfaces.emissivity.push_back(properties.emissivity);
     surfaces.area_m2.push_back(element.area_m2);

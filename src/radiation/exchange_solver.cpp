@@ -15,9 +15,8 @@ namespace urbanray::radiation {
 ExchangeResult solve_exchange(const viewfactor::ElementFactors& factors,
                               std::span<const double> external_W_m2,
                               std::span<const double> emitted_W_m2,
-                              std::span<const double> reflectance,
-                              std::span<double> incoming_W_m2, std::span<double> outgoing_W_m2,
-                              const ExchangeSettings& settings) {
+                              std::span<const double> reflectance, std::span<double> incoming_W_m2,
+                              std::span<double> outgoing_W_m2, const ExchangeSettings& settings) {
   const std::size_t n = factors.element_count();
   UR_CHECK(external_W_m2.size() == n && emitted_W_m2.size() == n && reflectance.size() == n &&
                incoming_W_m2.size() == n && outgoing_W_m2.size() == n,

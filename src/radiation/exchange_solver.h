@@ -39,8 +39,8 @@ struct ExchangeResult {
 ExchangeResult solve_exchange(const viewfactor::ElementFactors& factors,
                               std::span<const double> external_W_m2,
                               std::span<const double> emitted_W_m2,
-                              std::span<const double> reflectance,
-                              std::span<double> incoming_W_m2, std::span<double> outgoing_W_m2,
+                              std::span<const double> reflectance, std::span<double> incoming_W_m2,
+                              std::span<double> outgoing_W_m2,
                               const ExchangeSettings& settings = {});
 
 }  // namespace urbanray::radiation

@@ -19,7 +19,7 @@
 namespace urbanray::radiation {
 
 struct LongwaveSky {
-  double sky_longwave_W_m2 = 0.0;          // downwelling on a horizontal surface
+  double sky_longwave_W_m2 = 0.0;            // downwelling on a horizontal surface
   double beyond_domain_exitance_W_m2 = 0.0;  // J_g
 };
 

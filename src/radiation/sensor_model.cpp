@@ -28,9 +28,9 @@ void SensorModel::setup(simulation::Simulation& simulation) {
       planes.push_back({sensor.position_m, normalize(sensor.normal)});
     }
   }
-  views_ = viewfactor::compute_point_views(view_factors_.elements(), simulation.ray_tracer(),
-                                           planes, settings_.rays, settings_.below_horizon_miss,
-                                           settings_.seed);
+  views_ =
+      viewfactor::compute_point_views(view_factors_.elements(), simulation.ray_tracer(), planes,
+                                      settings_.rays, settings_.below_horizon_miss, settings_.seed);
   rays_traced_ += planes.size() * static_cast<std::uint64_t>(settings_.rays);
 }
 
@@ -41,11 +41,10 @@ SensorModel::Received SensorModel::received(const viewfactor::PointView& view, c
   const ShortwaveSky& sw = shortwave_.sky();
   const LongwaveSky& lw = longwave_.sky();
   Received in;
-  in.shortwave_W_m2 =
-      diffuse_sky_irradiance_W_m2(std::span<const double>(view.sky_patch_weights),
-                                  view.sky_view_factor,
-                                  std::span<const double>(sw.patch_radiance_W_m2_sr), sw.dhi_W_m2) +
-      view.beyond_domain_fraction * sw.beyond_domain_radiosity_W_m2;
+  in.shortwave_W_m2 = diffuse_sky_irradiance_W_m2(
+                          std::span<const double>(view.sky_patch_weights), view.sky_view_factor,
+                          std::span<const double>(sw.patch_radiance_W_m2_sr), sw.dhi_W_m2) +
+                      view.beyond_domain_fraction * sw.beyond_domain_radiosity_W_m2;
   if (sun_visible) in.shortwave_W_m2 += sw.dni_W_m2 * std::max(0.0, dot(normal, sw.sun_direction));
   in.longwave_W_m2 = view.sky_view_factor * lw.sky_longwave_W_m2 +
                      view.beyond_domain_fraction * lw.beyond_domain_exitance_W_m2;

@@ -17,10 +17,9 @@ ShortwaveSky shortwave_sky(const sky::ForcingStep& forcing, DiffuseSkyModel mode
   sky.dhi_W_m2 = std::max(0.0, forcing.dhi_W_m2);
   sky.patch_radiance_W_m2_sr =
       model == DiffuseSkyModel::perez && sun_up
-          ? sky_quadrature.perez({sky.dhi_W_m2, sky.dni_W_m2, forcing.sun_zenith_deg,
-                                  forcing.sun_azimuth_deg,
-                                  sky::day_of_year(forcing.time.year, forcing.time.month,
-                                                   forcing.time.day)})
+          ? sky_quadrature.perez(
+                {sky.dhi_W_m2, sky.dni_W_m2, forcing.sun_zenith_deg, forcing.sun_azimuth_deg,
+                 sky::day_of_year(forcing.time.year, forcing.time.month, forcing.time.day)})
           : sky_quadrature.isotropic(sky.dhi_W_m2);
   // The open field beyond the domain: horizontal, unshaded, lit by the global irradiance.
   const double cos_zenith = std::max(0.0, sky.sun_direction.z);

@@ -48,8 +48,8 @@ class ShortwaveModel final : public simulation::Model {
   simulation::Field<double> diffuse;
   simulation::Field<double> reflected;
   simulation::Field<double> absorbed;
-  simulation::Field<double> outgoing;  // reflected away diffusely (radiosity)
-  simulation::Field<double> mirrored;  // direct beam reflected on by mirror rays (glass)
+  simulation::Field<double> outgoing;     // reflected away diffusely (radiosity)
+  simulation::Field<double> mirrored;     // direct beam reflected on by mirror rays (glass)
   simulation::Field<double> transmitted;  // through glazing into the building
 
  private:

@@ -73,9 +73,9 @@ std::vector<double> TregenzaSkyQuadrature::perez(const sky::PerezSkyInput& input
   const double zenith_deg = std::max(input.sun_zenith_deg, 0.0);
   const Vec3 sun = sky::direction_from_angles(zenith_deg, input.sun_azimuth_deg);
   const double clearness = sky::perez_sky_clearness(input.dhi_W_m2, input.dni_W_m2, zenith_deg);
-  const double brightness = sky::perez_sky_brightness(
-      input.dhi_W_m2, sky::relative_air_mass(zenith_deg),
-      sky::extraterrestrial_normal_irradiance_W_m2(input.day_of_year));
+  const double brightness =
+      sky::perez_sky_brightness(input.dhi_W_m2, sky::relative_air_mass(zenith_deg),
+                                sky::extraterrestrial_normal_irradiance_W_m2(input.day_of_year));
   const sky::PerezCoefficients coefficients =
       sky::perez_all_weather_coefficients(clearness, brightness, zenith_deg);
 

@@ -38,8 +38,7 @@ double diffuse_sky_sum_W_m2(std::size_t count, const WeightAt& weight_at, const 
     binned += w;
     weighted_radiance += w * patch_radiance_W_m2_sr[patch_at(k)];
   }
-  return std::numbers::pi * weighted_radiance +
-         std::max(0.0, sky_view_factor - binned) * dhi_W_m2;
+  return std::numbers::pi * weighted_radiance + std::max(0.0, sky_view_factor - binned) * dhi_W_m2;
 }
 }  // namespace detail
 

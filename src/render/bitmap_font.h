@@ -11,7 +11,7 @@ namespace urbanray::render {
 
 inline constexpr int kGlyphWidth = 5;
 inline constexpr int kGlyphHeight = 7;
-inline constexpr int kGlyphAdvance = 6;   // horizontal pitch of the characters
+inline constexpr int kGlyphAdvance = 6;     // horizontal pitch of the characters
 inline constexpr int kGlyphLineHeight = 9;  // vertical pitch of lines
 
 // Whether pixel (column, row) of the glyph of c is set, column 0 at the left, row 0 at the

@@ -9,7 +9,9 @@
 namespace urbanray::render {
 namespace {
 
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
 
 // up within this angle of the view direction (sin of it) counts as parallel: the image's
 // roll would be ill-defined.
@@ -44,16 +46,20 @@ CameraFrame::CameraFrame(const Camera& camera) : camera_(camera) {
   right_ = normalize(cross(forward_, camera.up));
   up_ = cross(right_, forward_);
   half_height_ = std::tan(0.5 * camera.fov_deg * std::numbers::pi / 180.0);
-  half_width_ = half_height_ * static_cast<double>(camera.width) / static_cast<double>(camera.height);
+  half_width_ =
+      half_height_ * static_cast<double>(camera.width) / static_cast<double>(camera.height);
 }
 
 rt::Ray CameraFrame::ray(int x, int y, Vec2 offset) const {
   // The image point in [-1, 1]^2 of the image plane, x to the right, y up.
-  const double sx = 2.0 * (static_cast<double>(x) + offset.x) / static_cast<double>(camera_.width) - 1.0;
-  const double sy = 1.0 - 2.0 * (static_cast<double>(y) + offset.y) / static_cast<double>(camera_.height);
+  const double sx =
+      2.0 * (static_cast<double>(x) + offset.x) / static_cast<double>(camera_.width) - 1.0;
+  const double sy =
+      1.0 - 2.0 * (static_cast<double>(y) + offset.y) / static_cast<double>(camera_.height);
   rt::Ray ray;
   ray.origin = to_float(camera_.eye);
-  ray.direction = to_float(normalize(forward_ + right_ * (sx * half_width_) + up_ * (sy * half_height_)));
+  ray.direction =
+      to_float(normalize(forward_ + right_ * (sx * half_width_) + up_ * (sy * half_height_)));
   return ray;
 }
 

@@ -36,7 +36,8 @@ int strata_of(int samples_per_pixel) {
 Vec2 sample_offset(std::uint64_t seed_key, int x, int y, int sample, int samples_per_pixel,
                    int strata, int image_width) {
   const std::uint64_t pixel =
-      static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(image_width) + static_cast<std::uint64_t>(x);
+      static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(image_width) +
+      static_cast<std::uint64_t>(x);
   const std::uint64_t key =
       split_mix(seed_key ^ (pixel * static_cast<std::uint64_t>(samples_per_pixel) +
                             static_cast<std::uint64_t>(sample)));
@@ -55,8 +56,8 @@ Vec2 sample_offset(std::uint64_t seed_key, int x, int y, int sample, int samples
 
 Vec2 pixel_sample_offset(std::uint64_t seed, int x, int y, int sample, int samples_per_pixel,
                          int image_width) {
-  return sample_offset(split_mix(seed), x, y, sample, samples_per_pixel, strata_of(samples_per_pixel),
-                       image_width);
+  return sample_offset(split_mix(seed), x, y, sample, samples_per_pixel,
+                       strata_of(samples_per_pixel), image_width);
 }
 
 void trace_camera_samples(const CameraFrame& frame, int samples_per_pixel, std::uint64_t seed,
@@ -68,48 +69,50 @@ void trace_camera_samples(const CameraFrame& frame, int samples_per_pixel, std::
   const int tile_rows = (height + kTileSize - 1) / kTileSize;
   const std::uint64_t seed_key = split_mix(seed);
   const int strata = strata_of(samples_per_pixel);
-  tbb::parallel_for(tbb::blocked_range<int>(0, tile_rows, 1), [&](const tbb::blocked_range<int>& rows) {
-    // One batch per task: its buffers (and the consumer's) are sized by the first row and
-    // reused for the others.
-    CameraBatch batch;
-    for (int tile_row = rows.begin(); tile_row != rows.end(); ++tile_row) {
-      const int y0 = tile_row * kTileSize;
-      const int y1 = std::min(height, y0 + kTileSize);
-      const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(y1 - y0);
-      batch.y0 = y0;
-      batch.y1 = y1;
-      batch.pixel_x.resize(count);
-      batch.pixel_y.resize(count);
-      batch.rays.resize(count);
-      // Every backend writes every hit: no need to clear them.
-      batch.hits.resize(count);
-      // The pixels, tile by tile, row-major inside each tile.
-      std::size_t i = 0;
-      for (int x0 = 0; x0 < width; x0 += kTileSize) {
-        const int x1 = std::min(width, x0 + kTileSize);
-        for (int y = y0; y < y1; ++y) {
-          for (int x = x0; x < x1; ++x, ++i) {
-            batch.pixel_x[i] = x;
-            batch.pixel_y[i] = y;
+  tbb::parallel_for(
+      tbb::blocked_range<int>(0, tile_rows, 1), [&](const tbb::blocked_range<int>& rows) {
+        // One batch per task: its buffers (and the consumer's) are sized by the first row and
+        // reused for the others.
+        CameraBatch batch;
+        for (int tile_row = rows.begin(); tile_row != rows.end(); ++tile_row) {
+          const int y0 = tile_row * kTileSize;
+          const int y1 = std::min(height, y0 + kTileSize);
+          const std::size_t count =
+              static_cast<std::size_t>(width) * static_cast<std::size_t>(y1 - y0);
+          batch.y0 = y0;
+          batch.y1 = y1;
+          batch.pixel_x.resize(count);
+          batch.pixel_y.resize(count);
+          batch.rays.resize(count);
+          // Every backend writes every hit: no need to clear them.
+          batch.hits.resize(count);
+          // The pixels, tile by tile, row-major inside each tile.
+          std::size_t i = 0;
+          for (int x0 = 0; x0 < width; x0 += kTileSize) {
+            const int x1 = std::min(width, x0 + kTileSize);
+            for (int y = y0; y < y1; ++y) {
+              for (int x = x0; x < x1; ++x, ++i) {
+                batch.pixel_x[i] = x;
+                batch.pixel_y[i] = y;
+              }
+            }
+          }
+          for (int sample = 0; sample < samples_per_pixel; ++sample) {
+            batch.sample = sample;
+            for (std::size_t k = 0; k < count; ++k) {
+              const int x = batch.pixel_x[k];
+              const int y = batch.pixel_y[k];
+              // Constructed in place from the returned ray (guaranteed copy elision): a copy from a
+              // temporary stalls on store forwarding, its 16-byte loads reading back the narrower
+              // stores that wrote the ray (measured: about 4% of a frame).
+              ::new (&batch.rays[k]) rt::Ray(frame.ray(
+                  x, y, sample_offset(seed_key, x, y, sample, samples_per_pixel, strata, width)));
+            }
+            tracer.intersect(batch.rays, batch.hits, rt::Coherence::coherent);
+            consume(batch);
           }
         }
-      }
-      for (int sample = 0; sample < samples_per_pixel; ++sample) {
-        batch.sample = sample;
-        for (std::size_t k = 0; k < count; ++k) {
-          const int x = batch.pixel_x[k];
-          const int y = batch.pixel_y[k];
-          // Constructed in place from the returned ray (guaranteed copy elision): a copy from a
-          // temporary stalls on store forwarding, its 16-byte loads reading back the narrower
-          // stores that wrote the ray (measured: about 4% of a frame).
-          ::new (&batch.rays[k])
-              rt::Ray(frame.ray(x, y, sample_offset(seed_key, x, y, sample, samples_per_pixel, strata, width)));
-        }
-        tracer.intersect(batch.rays, batch.hits, rt::Coherence::coherent);
-        consume(batch);
-      }
-    }
-  });
+      });
 }
 
 }  // namespace urbanray::render

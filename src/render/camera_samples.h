@@ -44,13 +44,13 @@ struct BatchScratch {
 // One batch: a row of tiles at one sample index, listed tile by tile (left to right), pixels
 // row-major inside each tile.
 struct CameraBatch {
-  int sample = 0;                 // the sample index of every ray in the batch
-  int y0 = 0, y1 = 0;             // the image rows [y0, y1) of the batch's row of tiles
-  std::vector<int> pixel_x;       // per ray
+  int sample = 0;            // the sample index of every ray in the batch
+  int y0 = 0, y1 = 0;        // the image rows [y0, y1) of the batch's row of tiles
+  std::vector<int> pixel_x;  // per ray
   std::vector<int> pixel_y;
   std::vector<rt::Ray> rays;
   std::vector<rt::Hit> hits;
-  mutable BatchScratch scratch;   // the consumer's
+  mutable BatchScratch scratch;  // the consumer's
 };
 
 // Traces samples_per_pixel (>= 1) samples of every pixel and hands each traced batch to

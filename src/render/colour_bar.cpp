@@ -17,7 +17,9 @@ constexpr int kMargin = 3;
 constexpr int kBarWidth = 6;
 constexpr int kTickLength = 2;
 
-std::string unit_text(const ColourBar& bar) { return bar.unit.empty() ? std::string() : "[" + bar.unit + "]"; }
+std::string unit_text(const ColourBar& bar) {
+  return bar.unit.empty() ? std::string() : "[" + bar.unit + "]";
+}
 
 std::array<double, 3> tick_values(const ValueRange& range) {
   return {range.max, 0.5 * (range.min + range.max), range.min};
@@ -39,9 +41,12 @@ ColourBarLayout colour_bar_layout(const ColourBar& bar, int image_width, int ima
   const int s = std::max(1, image_height / 360);
   layout.scale = s;
   int widest_label = 0;
-  for (const double v : tick_values(bar.range)) widest_label = std::max(widest_label, text_width(format_tick(v), s));
-  const int bar_part = kMargin * s + kBarWidth * s + kTickLength * s + s + widest_label + kMargin * s;
-  const int title_part = std::max(text_width(bar.label, s), text_width(unit_text(bar), s)) + 2 * kMargin * s;
+  for (const double v : tick_values(bar.range))
+    widest_label = std::max(widest_label, text_width(format_tick(v), s));
+  const int bar_part =
+      kMargin * s + kBarWidth * s + kTickLength * s + s + widest_label + kMargin * s;
+  const int title_part =
+      std::max(text_width(bar.label, s), text_width(unit_text(bar), s)) + 2 * kMargin * s;
   const int panel_width = std::min(std::max(bar_part, title_part), image_width / 2);
   layout.panel_x = image_width - panel_width;
   layout.bar_x = layout.panel_x + kMargin * s;
@@ -61,8 +66,8 @@ void draw_colour_bar(materials::Image& image, const ColourBar& bar) {
     for (int x = std::max(layout.panel_x, 0); x < image.width(); ++x) image.set(x, y, kPanelColour);
   }
   draw_text(image, layout.panel_x + kMargin * s, kMargin * s, bar.label, s, kTextColour);
-  draw_text(image, layout.panel_x + kMargin * s, kMargin * s + kGlyphLineHeight * s, unit_text(bar), s,
-            kTextColour);
+  draw_text(image, layout.panel_x + kMargin * s, kMargin * s + kGlyphLineHeight * s, unit_text(bar),
+            s, kTextColour);
 
   const int rows = layout.bar_bottom - layout.bar_top;
   if (rows < 2) return;
@@ -74,14 +79,16 @@ void draw_colour_bar(materials::Image& image, const ColourBar& bar) {
   }
   // Ticks and labels at t = 1, 0.5, 0.
   const std::array<double, 3> values = tick_values(bar.range);
-  const std::array<int, 3> tick_rows = {layout.bar_top, layout.bar_top + (rows - 1) / 2, layout.bar_bottom - 1};
+  const std::array<int, 3> tick_rows = {layout.bar_top, layout.bar_top + (rows - 1) / 2,
+                                        layout.bar_bottom - 1};
   for (std::size_t i = 0; i < 3; ++i) {
     for (int dy = 0; dy < s; ++dy) {
       const int y = std::min(tick_rows[i] + dy, image.height() - 1);
-      for (int x = x_end; x < std::min(image.width(), x_end + kTickLength * s); ++x) image.set(x, y, kTextColour);
+      for (int x = x_end; x < std::min(image.width(), x_end + kTickLength * s); ++x)
+        image.set(x, y, kTextColour);
     }
-    draw_text(image, layout.label_x, tick_rows[i] - (kGlyphHeight * s) / 2, format_tick(values[i]), s,
-              kTextColour);
+    draw_text(image, layout.label_x, tick_rows[i] - (kGlyphHeight * s) / 2, format_tick(values[i]),
+              s, kTextColour);
   }
 }
 

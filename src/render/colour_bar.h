@@ -20,13 +20,13 @@ struct ColourBar {
 
 // Where the parts of the bar go in an image of this size (all in pixels).
 struct ColourBarLayout {
-  int scale = 1;         // of the font and the bar: max(1, image height / 360)
-  int panel_x = 0;       // the panel covers columns [panel_x, image width), every row
-  int bar_x = 0;         // the gradient covers columns [bar_x, bar_x + bar_width)
+  int scale = 1;    // of the font and the bar: max(1, image height / 360)
+  int panel_x = 0;  // the panel covers columns [panel_x, image width), every row
+  int bar_x = 0;    // the gradient covers columns [bar_x, bar_x + bar_width)
   int bar_width = 0;
-  int bar_top = 0;       // rows [bar_top, bar_bottom): the top row is the map's t = 1,
-  int bar_bottom = 0;    // the last row t = 0 (no gradient when it has under 2 rows)
-  int label_x = 0;       // tick labels start here
+  int bar_top = 0;     // rows [bar_top, bar_bottom): the top row is the map's t = 1,
+  int bar_bottom = 0;  // the last row t = 0 (no gradient when it has under 2 rows)
+  int label_x = 0;     // tick labels start here
 };
 
 // The panel is as wide as its widest text needs, at most half the image (longer text is cut

@@ -6,6 +6,8 @@
 
 namespace urbanray::render::detail {
 
+// One entry a line, as published.
+// clang-format off
 const std::array<std::array<float, 3>, 256> kViridisTable = {{
     {0.267004f, 0.004874f, 0.329415f},
     {0.268510f, 0.009605f, 0.335427f},
@@ -524,4 +526,5 @@ const std::array<std::array<float, 3>, 256> kInfernoTable = {{
     {0.988362f, 0.998364f, 0.644924f},
 }};
 
+// clang-format on
 }  // namespace urbanray::render::detail

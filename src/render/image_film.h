@@ -35,9 +35,12 @@ class ImageFilm {
 
  private:
   std::size_t index(int x, int y) const {
-    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x);
+    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+           static_cast<std::size_t>(x);
   }
-  LinearRgb mean(std::size_t i) const { return counts_[i] == 0.0f ? LinearRgb{} : sums_[i] * (1.0f / counts_[i]); }
+  LinearRgb mean(std::size_t i) const {
+    return counts_[i] == 0.0f ? LinearRgb{} : sums_[i] * (1.0f / counts_[i]);
+  }
 
   int width_ = 0, height_ = 0;
   std::vector<LinearRgb> sums_;

@@ -31,7 +31,8 @@ MipTexture::MipTexture(const materials::Image& image, float scale) {
     for (int x = 0; x < base.width; ++x) {
       const materials::Rgb8 texel = image.at(x, y);
       base.texels.push_back(LinearRgb{linear_from_srgb8(texel.r), linear_from_srgb8(texel.g),
-                                      linear_from_srgb8(texel.b)} * scale);
+                                      linear_from_srgb8(texel.b)} *
+                            scale);
     }
   }
   levels_.push_back(std::move(base));
@@ -40,7 +41,8 @@ MipTexture::MipTexture(const materials::Image& image, float scale) {
     Level next;
     next.width = std::max(1, below.width / 2);
     next.height = std::max(1, below.height / 2);
-    next.texels.reserve(static_cast<std::size_t>(next.width) * static_cast<std::size_t>(next.height));
+    next.texels.reserve(static_cast<std::size_t>(next.width) *
+                        static_cast<std::size_t>(next.height));
     for (int y = 0; y < next.height; ++y) {
       const Span rows = source_span(y, below.height, next.height);
       for (int x = 0; x < next.width; ++x) {

@@ -27,7 +27,8 @@ class MipTexture {
   // Texel (x, y) of a level, x to the right, y down from the top row (as materials::Image).
   LinearRgb texel(int level, int x, int y) const {
     const Level& l = levels_[static_cast<std::size_t>(level)];
-    return l.texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(l.width) + static_cast<std::size_t>(x)];
+    return l.texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(l.width) +
+                    static_cast<std::size_t>(x)];
   }
 
   // The level for a footprint `texels` level-0 texels wide: round(log2(texels)), the nearest
@@ -49,7 +50,8 @@ class MipTexture {
   // As nearest, s and t wrapping (tiling), as materials::Image::nearest_tiled.
   LinearRgb nearest_tiled(double s, double t, int level) const {
     const Level& l = levels_[static_cast<std::size_t>(level)];
-    return at(l, index(s - std::floor(s), l.width), l.height - 1 - index(t - std::floor(t), l.height));
+    return at(l, index(s - std::floor(s), l.width),
+              l.height - 1 - index(t - std::floor(t), l.height));
   }
 
  private:
@@ -68,7 +70,8 @@ class MipTexture {
     return i < size ? i : size - 1;
   }
   static LinearRgb at(const Level& l, int x, int y) {
-    return l.texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(l.width) + static_cast<std::size_t>(x)];
+    return l.texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(l.width) +
+                    static_cast<std::size_t>(x)];
   }
 
   std::vector<Level> levels_;

@@ -6,18 +6,12 @@ namespace urbanray::render {
 
 std::string_view to_string(RenderMode mode) {
   switch (mode) {
-    case RenderMode::visual:
-      return "visual";
-    case RenderMode::temperature:
-      return "temperature";
-    case RenderMode::shortwave:
-      return "shortwave";
-    case RenderMode::longwave:
-      return "longwave";
-    case RenderMode::sky_view:
-      return "sky_view";
-    case RenderMode::sunlit:
-      return "sunlit";
+    case RenderMode::visual: return "visual";
+    case RenderMode::temperature: return "temperature";
+    case RenderMode::shortwave: return "shortwave";
+    case RenderMode::longwave: return "longwave";
+    case RenderMode::sky_view: return "sky_view";
+    case RenderMode::sunlit: return "sunlit";
   }
   UR_CHECK(false, "a known render mode");
   return {};
@@ -40,18 +34,12 @@ std::string render_mode_names() {
 
 FieldDescription field_description(RenderMode mode) {
   switch (mode) {
-    case RenderMode::temperature:
-      return {"surface temperature", "K", "surface_temperature_K"};
-    case RenderMode::shortwave:
-      return {"absorbed shortwave", "W/m2", "absorbed_shortwave_W_m2"};
-    case RenderMode::longwave:
-      return {"incoming longwave", "W/m2", "incoming_longwave_W_m2"};
-    case RenderMode::sky_view:
-      return {"sky view factor", "-", ""};
-    case RenderMode::sunlit:
-      return {"sunlit fraction", "-", "sunlit_fraction"};
-    case RenderMode::visual:
-      break;
+    case RenderMode::temperature: return {"surface temperature", "K", "surface_temperature_K"};
+    case RenderMode::shortwave: return {"absorbed shortwave", "W/m2", "absorbed_shortwave_W_m2"};
+    case RenderMode::longwave: return {"incoming longwave", "W/m2", "incoming_longwave_W_m2"};
+    case RenderMode::sky_view: return {"sky view factor", "-", ""};
+    case RenderMode::sunlit: return {"sunlit fraction", "-", "sunlit_fraction"};
+    case RenderMode::visual: break;
   }
   UR_CHECK(false, "a field mode has a field");
   return {};

@@ -30,7 +30,8 @@ void require_samples(int samples_per_pixel) {
 // surface they leave: 1 mm near the origin, growing with the coordinates' magnitude so that
 // it stays well above float rounding (about 160 float ulps at 1 km).
 float shadow_ray_offset_m(const Vec3& point) {
-  const double magnitude = std::max({std::abs(point.x), std::abs(point.y), std::abs(point.z), 100.0});
+  const double magnitude =
+      std::max({std::abs(point.x), std::abs(point.y), std::abs(point.z), 100.0});
   return static_cast<float>(1e-5 * magnitude);
 }
 
@@ -72,16 +73,19 @@ void require_field_inputs(const mesh::Mesh& mesh, std::span<const double> elemen
                           const mesh::ElementTable& elements, const FieldSettings& settings) {
   if (element_values.size() != elements.elements.size()) {
     throw std::invalid_argument("the field has " + std::to_string(element_values.size()) +
-                                " values for " + std::to_string(elements.elements.size()) + " elements");
+                                " values for " + std::to_string(elements.elements.size()) +
+                                " elements");
   }
   if (elements.first_element_of_patch.size() != mesh.patches.size() + 1) {
     throw std::invalid_argument("the element table is not over this renderer's mesh (" +
                                 std::to_string(elements.first_element_of_patch.size() - 1) +
-                                " patches, the mesh has " + std::to_string(mesh.patches.size()) + ")");
+                                " patches, the mesh has " + std::to_string(mesh.patches.size()) +
+                                ")");
   }
   if (settings.range && !(settings.range->min < settings.range->max)) {
-    throw std::invalid_argument("the colour range needs min < max, got " + format_tick(settings.range->min) +
-                                "," + format_tick(settings.range->max));
+    throw std::invalid_argument("the colour range needs min < max, got " +
+                                format_tick(settings.range->min) + "," +
+                                format_tick(settings.range->max));
   }
 }
 
@@ -124,7 +128,8 @@ LinearRgb field_colour(const FieldSample& s, std::span<const double> element_val
 constexpr float kMaxFootprintStretch = 1000.0f;
 
 float sample_spread(const Camera& camera, int samples_per_pixel) {
-  const double pixel = 2.0 * std::tan(0.5 * camera.fov_deg * std::numbers::pi / 180.0) / camera.height;
+  const double pixel =
+      2.0 * std::tan(0.5 * camera.fov_deg * std::numbers::pi / 180.0) / camera.height;
   return static_cast<float>(pixel / std::sqrt(static_cast<double>(samples_per_pixel)));
 }
 
@@ -142,10 +147,16 @@ struct VisualShading {
 
   VisualShading(const mesh::Mesh& m, const rt::RayTracer& t, const SurfaceAppearance& a,
                 const VisualSettings& s, const Camera& camera)
-      : geometry(m), tracer(t), appearance(a), settings(s), day(s.sun_direction.z > 0.0),
-        sun(day ? normalize(s.sun_direction) : Vec3{0.0, 0.0, 1.0}), sun_f(to_float(sun)),
+      : geometry(m),
+        tracer(t),
+        appearance(a),
+        settings(s),
+        day(s.sun_direction.z > 0.0),
+        sun(day ? normalize(s.sun_direction) : Vec3{0.0, 0.0, 1.0}),
+        sun_f(to_float(sun)),
         sun_scale(static_cast<float>(s.sun_irradiance_scale)),
-        ambient(static_cast<float>(s.sky_ambient)), exposure(static_cast<float>(s.exposure)),
+        ambient(static_cast<float>(s.sky_ambient)),
+        exposure(static_cast<float>(s.exposure)),
         spread(sample_spread(camera, s.samples_per_pixel)) {}
 
   // Shades every sample of the batch (Renderer::render_visual states the model) and hands
@@ -161,9 +172,9 @@ void VisualShading::shade(const CameraBatch& batch, const Emit& emit) const {
   scratch.rays.resize(count);  // at most one shadow ray per sample; cut to size below
   std::size_t shadow_rays = 0;
   scratch.ray_of_sample.assign(count, kNoShadowRay);
-  scratch.weight.resize(count);  // cos(incidence), read only where there is a shadow ray
-  scratch.light.resize(count);   // all the light but the sun's, read only at hits
-  scratch.colour.resize(count);  // the reflectance, read only at hits
+  scratch.weight.resize(count);     // cos(incidence), read only where there is a shadow ray
+  scratch.light.resize(count);      // all the light but the sun's, read only at hits
+  scratch.colour.resize(count);     // the reflectance, read only at hits
   scratch.footprint.resize(count);  // metres on the surface, read only at hits
   // Step 1: each hit's sky light, and one shadow ray toward the sun from every front hit
   // that faces it.
@@ -179,8 +190,9 @@ void VisualShading::shade(const CameraBatch& batch, const Emit& emit) const {
     const Vec3& normal = face_frame.normal;
     // Camera rays are unit: the distance is in metres.
     const Vec3f& d = batch.rays[i].direction;
-    const float cosine = std::abs(d.x * static_cast<float>(normal.x) + d.y * static_cast<float>(normal.y) +
-                                  d.z * static_cast<float>(normal.z));
+    const float cosine =
+        std::abs(d.x * static_cast<float>(normal.x) + d.y * static_cast<float>(normal.y) +
+                 d.z * static_cast<float>(normal.z));
     scratch.footprint[i] = hit.distance * spread / std::max(cosine, 1.0f / kMaxFootprintStretch);
     if (!hit.front) {
       scratch.light[i] = kBackFaceAmbient * ambient;
@@ -205,7 +217,8 @@ void VisualShading::shade(const CameraBatch& batch, const Emit& emit) const {
   }
   scratch.rays.resize(shadow_rays);
   scratch.occluded.resize(shadow_rays);
-  if (!scratch.rays.empty()) tracer.occluded(scratch.rays, scratch.occluded, rt::Coherence::coherent);
+  if (!scratch.rays.empty())
+    tracer.occluded(scratch.rays, scratch.occluded, rt::Coherence::coherent);
 
   // Step 2: the reflectance at every hit, in a loop of its own: its texture fetches miss the
   // cache for distant walls, and a short loop body lets the processor overlap the misses of
@@ -213,8 +226,8 @@ void VisualShading::shade(const CameraBatch& batch, const Emit& emit) const {
   for (std::size_t i = 0; i < count; ++i) {
     const rt::Hit& hit = batch.hits[i];
     if (hit.hit()) {
-      scratch.colour[i] =
-          appearance.reflectance(hit.patch_id, hit.face_uv_m, settings.material_detail, scratch.footprint[i]);
+      scratch.colour[i] = appearance.reflectance(hit.patch_id, hit.face_uv_m,
+                                                 settings.material_detail, scratch.footprint[i]);
     }
   }
 
@@ -233,10 +246,12 @@ void VisualShading::shade(const CameraBatch& batch, const Emit& emit) const {
 
 }  // namespace
 
-Renderer::Renderer(const mesh::Mesh& mesh, const rt::RayTracer& tracer, const materials::SurfaceTextures& textures)
+Renderer::Renderer(const mesh::Mesh& mesh, const rt::RayTracer& tracer,
+                   const materials::SurfaceTextures& textures)
     : mesh_(mesh), tracer_(tracer), appearance_(mesh, textures) {}
 
-materials::Image Renderer::render_visual(const Camera& camera, const VisualSettings& settings) const {
+materials::Image Renderer::render_visual(const Camera& camera,
+                                         const VisualSettings& settings) const {
   const CameraFrame frame(camera);
   require_samples(settings.samples_per_pixel);
   const VisualShading shading(mesh_, tracer_, appearance_, settings, camera);
@@ -261,27 +276,30 @@ materials::Image Renderer::render_visual(const Camera& camera, const VisualSetti
   return image;
 }
 
-void Renderer::accumulate_visual(const Camera& camera, const VisualSettings& settings, ImageFilm& film) const {
+void Renderer::accumulate_visual(const Camera& camera, const VisualSettings& settings,
+                                 ImageFilm& film) const {
   const CameraFrame frame(camera);
   require_samples(settings.samples_per_pixel);
   require_film_of(camera, film);
   const VisualShading shading(mesh_, tracer_, appearance_, settings, camera);
-  trace_camera_samples(frame, settings.samples_per_pixel, settings.seed, tracer_,
-                       [&](const CameraBatch& batch) {
-    UR_CHECK(film.contains_rows(batch.y0, batch.y1), "the batch's pixels are on the film");
-    shading.shade(batch, [&](std::size_t i, LinearRgb colour) {
-      film.add_unchecked(batch.pixel_x[i], batch.pixel_y[i], colour);
-    });
-  });
+  trace_camera_samples(
+      frame, settings.samples_per_pixel, settings.seed, tracer_, [&](const CameraBatch& batch) {
+        UR_CHECK(film.contains_rows(batch.y0, batch.y1), "the batch's pixels are on the film");
+        shading.shade(batch, [&](std::size_t i, LinearRgb colour) {
+          film.add_unchecked(batch.pixel_x[i], batch.pixel_y[i], colour);
+        });
+      });
 }
 
-materials::Image Renderer::render_field(const Camera& camera, std::span<const double> element_values,
+materials::Image Renderer::render_field(const Camera& camera,
+                                        std::span<const double> element_values,
                                         const mesh::ElementTable& elements,
                                         const FieldSettings& settings) const {
   return render_field_image(camera, element_values, elements, settings).image;
 }
 
-FieldImage Renderer::render_field_image(const Camera& camera, std::span<const double> element_values,
+FieldImage Renderer::render_field_image(const Camera& camera,
+                                        std::span<const double> element_values,
                                         const mesh::ElementTable& elements,
                                         const FieldSettings& settings) const {
   const CameraFrame frame(camera);
@@ -293,17 +311,19 @@ FieldImage Renderer::render_field_image(const Camera& camera, std::span<const do
   const auto view_shading = static_cast<float>(std::clamp(settings.view_shading, 0.0, 1.0));
 
   // Step 1: what every sample sees (the automatic range needs all of them before colouring).
-  std::vector<FieldSample> samples(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * spp);
-  trace_camera_samples(frame, settings.samples_per_pixel, settings.seed, tracer_,
-                       [&](const CameraBatch& batch) {
-    for (std::size_t i = 0; i < batch.rays.size(); ++i) {
-      prefetch_patch_ahead(mesh_, batch, i, &mesh::Patch::normal);
-      const std::size_t pixel = static_cast<std::size_t>(batch.pixel_y[i]) * static_cast<std::size_t>(width) +
-                                static_cast<std::size_t>(batch.pixel_x[i]);
-      samples[pixel * spp + static_cast<std::size_t>(batch.sample)] =
-          field_sample(mesh_, batch.hits[i], batch.rays[i], elements, view_shading);
-    }
-  });
+  std::vector<FieldSample> samples(static_cast<std::size_t>(width) *
+                                   static_cast<std::size_t>(height) * spp);
+  trace_camera_samples(
+      frame, settings.samples_per_pixel, settings.seed, tracer_, [&](const CameraBatch& batch) {
+        for (std::size_t i = 0; i < batch.rays.size(); ++i) {
+          prefetch_patch_ahead(mesh_, batch, i, &mesh::Patch::normal);
+          const std::size_t pixel =
+              static_cast<std::size_t>(batch.pixel_y[i]) * static_cast<std::size_t>(width) +
+              static_cast<std::size_t>(batch.pixel_x[i]);
+          samples[pixel * spp + static_cast<std::size_t>(batch.sample)] =
+              field_sample(mesh_, batch.hits[i], batch.rays[i], elements, view_shading);
+        }
+      });
 
   // Step 2: the range.
   ValueRange range{0.0, 1.0};
@@ -338,7 +358,8 @@ FieldImage Renderer::render_field_image(const Camera& camera, std::span<const do
     const Srgb8Encoder encode;
     for (int y = rows.begin(); y != rows.end(); ++y) {
       for (int x = 0; x < width; ++x) {
-        const std::size_t pixel = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x);
+        const std::size_t pixel = static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                                  static_cast<std::size_t>(x);
         LinearRgb sum;
         for (std::size_t k = 0; k < spp; ++k) {
           sum += field_colour(samples[pixel * spp + k], element_values, range, settings.colour_map);
@@ -349,7 +370,8 @@ FieldImage Renderer::render_field_image(const Camera& camera, std::span<const do
   });
 
   if (settings.colour_bar) {
-    draw_colour_bar(result.image, ColourBar{settings.colour_map, range, settings.label, settings.unit});
+    draw_colour_bar(result.image,
+                    ColourBar{settings.colour_map, range, settings.label, settings.unit});
   }
   return result;
 }
@@ -364,15 +386,17 @@ void Renderer::accumulate_field(const Camera& camera, std::span<const double> el
   if (!settings.range) throw std::invalid_argument("accumulate_field needs the colour range");
   const ValueRange range = *settings.range;
   const auto view_shading = static_cast<float>(std::clamp(settings.view_shading, 0.0, 1.0));
-  trace_camera_samples(frame, settings.samples_per_pixel, settings.seed, tracer_,
-                       [&](const CameraBatch& batch) {
-    UR_CHECK(film.contains_rows(batch.y0, batch.y1), "the batch's pixels are on the film");
-    for (std::size_t i = 0; i < batch.rays.size(); ++i) {
-      prefetch_patch_ahead(mesh_, batch, i, &mesh::Patch::normal);
-      const FieldSample sample = field_sample(mesh_, batch.hits[i], batch.rays[i], elements, view_shading);
-      film.add_unchecked(batch.pixel_x[i], batch.pixel_y[i], field_colour(sample, element_values, range, settings.colour_map));
-    }
-  });
+  trace_camera_samples(
+      frame, settings.samples_per_pixel, settings.seed, tracer_, [&](const CameraBatch& batch) {
+        UR_CHECK(film.contains_rows(batch.y0, batch.y1), "the batch's pixels are on the film");
+        for (std::size_t i = 0; i < batch.rays.size(); ++i) {
+          prefetch_patch_ahead(mesh_, batch, i, &mesh::Patch::normal);
+          const FieldSample sample =
+              field_sample(mesh_, batch.hits[i], batch.rays[i], elements, view_shading);
+          film.add_unchecked(batch.pixel_x[i], batch.pixel_y[i],
+                             field_colour(sample, element_values, range, settings.colour_map));
+        }
+      });
 }
 
 }  // namespace urbanray::render

@@ -39,7 +39,8 @@ class Renderer {
   materials::Image render_visual(const Camera& camera, const VisualSettings& settings) const;
   // As render_visual, adding its samples to `film` (of the camera's size) instead: a
   // progressive renderer calls it once per frame with a new seed and shows the film's mean.
-  void accumulate_visual(const Camera& camera, const VisualSettings& settings, ImageFilm& film) const;
+  void accumulate_visual(const Camera& camera, const VisualSettings& settings,
+                         ImageFilm& film) const;
 
   // The field element_values (one per element of `elements`, a table over this renderer's
   // mesh) in false colour: a front hit takes the colour-map colour of the value of

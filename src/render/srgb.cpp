@@ -47,7 +47,8 @@ const Srgb8Tables& Srgb8Tables::get() {
       const auto first = std::upper_bound(t.thresholds.begin(), t.thresholds.end(), start);
       UR_CHECK(first + 1 == t.thresholds.end() || first[1] >= end,
                "at most one sRGB byte threshold inside a bucket");
-      t.first_byte[static_cast<std::size_t>(i)] = static_cast<std::uint8_t>(first - t.thresholds.begin());
+      t.first_byte[static_cast<std::size_t>(i)] =
+          static_cast<std::uint8_t>(first - t.thresholds.begin());
     }
     return t;
   }();
@@ -56,7 +57,8 @@ const Srgb8Tables& Srgb8Tables::get() {
 
 materials::Rgb8 Srgb8Encoder::operator()(const LinearRgb& colour) const {
   // Packed into an integer and unpacked by shifts, which GCC keeps in registers.
-  const std::uint32_t packed = std::uint32_t{(*this)(colour.r)} | std::uint32_t{(*this)(colour.g)} << 8 |
+  const std::uint32_t packed = std::uint32_t{(*this)(colour.r)} |
+                               std::uint32_t{(*this)(colour.g)} << 8 |
                                std::uint32_t{(*this)(colour.b)} << 16;
   return {static_cast<std::uint8_t>(packed), static_cast<std::uint8_t>(packed >> 8),
           static_cast<std::uint8_t>(packed >> 16)};

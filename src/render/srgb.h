@@ -58,7 +58,8 @@ class Srgb8Encoder {
     if (!(linear > 0.0)) return 0;  // also NaN
     if (linear >= 1.0) return 255;
     // floor(linear kBuckets) is the bucket (exact: a multiplication by a power of two).
-    const std::size_t byte = tables_.first_byte[static_cast<std::size_t>(linear * Srgb8Tables::kBuckets)];
+    const std::size_t byte =
+        tables_.first_byte[static_cast<std::size_t>(linear * Srgb8Tables::kBuckets)];
     return static_cast<std::uint8_t>(byte + (tables_.thresholds[byte] <= linear ? 1 : 0));
   }
   // The three channels. Out of line (srgb.cpp), which returns the bytes in a register: built

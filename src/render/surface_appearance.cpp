@@ -24,8 +24,8 @@ double mean_luminance(const materials::Image& image) {
 // Level-0 texels per metre of a texture of width x height texels covering size_m.x by
 // size_m.y metres: the geometric mean of the two directions (the level is one for both).
 float texels_per_m(int width, int height, Vec2 size_m) {
-  return static_cast<float>(std::sqrt(static_cast<double>(width) / size_m.x *
-                                      (static_cast<double>(height) / size_m.y)));
+  return static_cast<float>(
+      std::sqrt(static_cast<double>(width) / size_m.x * (static_cast<double>(height) / size_m.y)));
 }
 
 }  // namespace
@@ -34,7 +34,8 @@ float relative_luminance(const LinearRgb& colour) {
   return 0.2126f * colour.r + 0.7152f * colour.g + 0.0722f * colour.b;
 }
 
-SurfaceAppearance::SurfaceAppearance(const mesh::Mesh& mesh, const materials::SurfaceTextures& textures)
+SurfaceAppearance::SurfaceAppearance(const mesh::Mesh& mesh,
+                                     const materials::SurfaceTextures& textures)
     : mesh_(mesh), type_of_face_(mesh.faces.size(), kNoType) {
   const std::size_t count = materials::MaterialCatalog::builtin().names().size();
   looks_.resize(count);
@@ -47,7 +48,8 @@ SurfaceAppearance::SurfaceAppearance(const mesh::Mesh& mesh, const materials::Su
       const double luminance = mean_luminance(*texture);
       // A black texture cannot be scaled to the albedo: the material stays flat.
       if (luminance > 0.0) {
-        look.texture = std::make_unique<MipTexture>(*texture, static_cast<float>(albedo / luminance));
+        look.texture =
+            std::make_unique<MipTexture>(*texture, static_cast<float>(albedo / luminance));
         look.inverse_texel_m =
             texels_per_m(texture->width(), texture->height(),
                          {materials::kSurfaceTextureTile_m, materials::kSurfaceTextureTile_m});
@@ -65,12 +67,15 @@ SurfaceAppearance::SurfaceAppearance(const mesh::Mesh& mesh, const materials::Su
       look.type = type;
       if (!type->base_texture.empty()) {
         look.base = std::make_unique<MipTexture>(type->base_texture);
-        look.base_texels_per_m = texels_per_m(type->base_texture.width(), type->base_texture.height(), type->base_tile_m);
+        look.base_texels_per_m = texels_per_m(type->base_texture.width(),
+                                              type->base_texture.height(), type->base_tile_m);
       }
-      if (!type->window_texture.empty() && type->wall.window_width_m > 0.0 && type->wall.window_height_m > 0.0) {
+      if (!type->window_texture.empty() && type->wall.window_width_m > 0.0 &&
+          type->wall.window_height_m > 0.0) {
         look.window = std::make_unique<MipTexture>(type->window_texture);
-        look.window_texels_per_m = texels_per_m(type->window_texture.width(), type->window_texture.height(),
-                                                {type->wall.window_width_m, type->wall.window_height_m});
+        look.window_texels_per_m =
+            texels_per_m(type->window_texture.width(), type->window_texture.height(),
+                         {type->wall.window_width_m, type->wall.window_height_m});
       }
       types_.push_back(std::move(look));
     }
@@ -83,7 +88,8 @@ LinearRgb SurfaceAppearance::flat_colour(materials::MaterialId material) const {
   return looks_[material.index].flat;
 }
 
-LinearRgb SurfaceAppearance::material_colour(materials::MaterialId material, Vec2 face_uv_m, float footprint_m) const {
+LinearRgb SurfaceAppearance::material_colour(materials::MaterialId material, Vec2 face_uv_m,
+                                             float footprint_m) const {
   UR_CHECK(material.index < looks_.size(), "material id within the catalog");
   const MaterialLook& look = looks_[material.index];
   if (!look.texture) return look.flat;
@@ -92,17 +98,19 @@ LinearRgb SurfaceAppearance::material_colour(materials::MaterialId material, Vec
                                      look.texture->level_for(footprint_m * look.inverse_texel_m));
 }
 
-LinearRgb SurfaceAppearance::reflectance(std::uint32_t patch_id, Vec2 face_uv_m, bool material_detail,
-                                         float footprint_m) const {
+LinearRgb SurfaceAppearance::reflectance(std::uint32_t patch_id, Vec2 face_uv_m,
+                                         bool material_detail, float footprint_m) const {
   const std::uint32_t face_id = mesh_.patches[patch_id].face_id;
   const materials::FaceLayout& layout = mesh_.faces[face_id].layout;
   const materials::BuildingType* type = layout.building_type();
-  if (type == nullptr) return material_colour(layout.at(face_uv_m).material, face_uv_m, footprint_m);
+  if (type == nullptr)
+    return material_colour(layout.at(face_uv_m).material, face_uv_m, footprint_m);
   const TypeLook& look = types_[type_of_face_[face_id]];
   if (!material_detail) {
     // The uniform wall: the base skin over windows too.
     if (layout.base_material() == type->base_material && look.base) {
-      return look.base->nearest_tiled(face_uv_m.x / type->base_tile_m.x, face_uv_m.y / type->base_tile_m.y,
+      return look.base->nearest_tiled(face_uv_m.x / type->base_tile_m.x,
+                                      face_uv_m.y / type->base_tile_m.y,
                                       look.base->level_for(footprint_m * look.base_texels_per_m));
     }
     return material_colour(layout.base_material(), face_uv_m, footprint_m);

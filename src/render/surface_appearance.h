@@ -22,8 +22,8 @@ namespace urbanray::render {
 class SurfaceAppearance {
  public:
   // The mesh and the textures must outlive this.
-  explicit SurfaceAppearance(const mesh::Mesh& mesh,
-                             const materials::SurfaceTextures& textures = materials::SurfaceTextures::standard());
+  explicit SurfaceAppearance(const mesh::Mesh& mesh, const materials::SurfaceTextures& textures =
+                                                         materials::SurfaceTextures::standard());
 
   // On a wall of a building type, with material_detail: the window texture stretched over
   // each window (the layout's window (s, t)), the base texture tiled in metres where the wall
@@ -41,7 +41,8 @@ class SurfaceAppearance {
   LinearRgb flat_colour(materials::MaterialId material) const;
   // The reflectance of a material's own look at face point face_uv_m: its surface texture,
   // scaled to its albedo, or its flat grey.
-  LinearRgb material_colour(materials::MaterialId material, Vec2 face_uv_m, float footprint_m = 0.0f) const;
+  LinearRgb material_colour(materials::MaterialId material, Vec2 face_uv_m,
+                            float footprint_m = 0.0f) const;
 
  private:
   struct MaterialLook {
@@ -60,9 +61,9 @@ class SurfaceAppearance {
   static constexpr std::uint32_t kNoType = 0xFFFFFFFFu;
 
   const mesh::Mesh& mesh_;
-  std::vector<MaterialLook> looks_;           // by material id
-  std::vector<TypeLook> types_;               // the building types of the mesh's faces
-  std::vector<std::uint32_t> type_of_face_;   // index into types_, or kNoType
+  std::vector<MaterialLook> looks_;          // by material id
+  std::vector<TypeLook> types_;              // the building types of the mesh's faces
+  std::vector<std::uint32_t> type_of_face_;  // index into types_, or kNoType
 };
 
 // The relative luminance of linear RGB, ITU-R BT.709 primaries (Y = 0.2126 R + 0.7152 G +

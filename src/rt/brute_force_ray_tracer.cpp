@@ -42,8 +42,8 @@ BruteForceRayTracer::BruteForceRayTracer(const mesh::Mesh& mesh, PrimitiveSet se
   const auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c,
                        std::uint32_t primitive_id) {
     const Vec3 corner = to_double(vertices[a]);
-    triangles_.push_back({corner, to_double(vertices[b]) - corner,
-                          to_double(vertices[c]) - corner, primitive_id});
+    triangles_.push_back(
+        {corner, to_double(vertices[b]) - corner, to_double(vertices[c]) - corner, primitive_id});
   };
   triangles_.reserve(2 * primitives.size());
   for (std::size_t i = 0; i < primitives.size(); ++i) {

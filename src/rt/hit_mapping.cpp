@@ -37,7 +37,8 @@ HitMapper::HitMapper(const mesh::Mesh& mesh, const mesh::MergedPrimitives& merge
                  rectangle.first_row + rectangle.rows <= merged.first_patch_of_row.size(),
              "merged rectangles are on faces, with cells and rows");
     for (std::uint32_t r = 0; r < rectangle.rows; ++r) {
-      const std::uint32_t last = merged.first_patch_of_row[rectangle.first_row + r] + rectangle.columns - 1;
+      const std::uint32_t last =
+          merged.first_patch_of_row[rectangle.first_row + r] + rectangle.columns - 1;
       UR_CHECK(last < mesh.patches.size(), "merged rectangles' patches exist");
     }
   }
@@ -51,8 +52,9 @@ HitMapper::HitMapper(const mesh::Mesh& mesh, const mesh::MergedPrimitives& merge
                "a kept primitive's patch exists, on its face");
     } else {
       const std::uint32_t rectangle = target - mesh::MergedPrimitives::kRectangleTarget;
-      UR_CHECK(rectangle < merged.rectangles.size() && merged.rectangles[rectangle].face_id == face_id,
-               "a merged primitive's rectangle exists, on its face");
+      UR_CHECK(
+          rectangle < merged.rectangles.size() && merged.rectangles[rectangle].face_id == face_id,
+          "a merged primitive's rectangle exists, on its face");
     }
     targets_.push_back({target, face_id});
   }

@@ -39,10 +39,11 @@ class HitMapper {
     const Vec3 point = to_double(origin) + d * static_cast<double>(t);
     hit.face_uv_m = frame.to_face(point);
     // Never taken for a mesh's own primitives, so predicted.
-    hit.patch_id = target.patch_id < mesh::MergedPrimitives::kRectangleTarget
-                       ? target.patch_id
-                       : rectangles_.patch_at(target.patch_id - mesh::MergedPrimitives::kRectangleTarget,
-                                              hit.face_uv_m);
+    hit.patch_id =
+        target.patch_id < mesh::MergedPrimitives::kRectangleTarget
+            ? target.patch_id
+            : rectangles_.patch_at(target.patch_id - mesh::MergedPrimitives::kRectangleTarget,
+                                   hit.face_uv_m);
     hit.primitive_id = primitive_id;
     hit.distance = t;
     hit.front = dot(d, frame.normal) < 0.0;

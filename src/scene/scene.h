@@ -49,12 +49,12 @@ enum class DiffuseSky : std::uint8_t { perez, isotropic };
 enum class BelowHorizonMiss : std::uint8_t { ground, sky };  // what a ray lost sideways stands for
 
 struct PhysicsSettings {
-  int sample_grid_n = 4;     // N x N sample points per patch
-  int rays_per_point = 64;   // hemisphere rays per sample point
-  int sensor_rays = 4096;    // rays per sensor plane
+  int sample_grid_n = 4;    // N x N sample points per patch
+  int rays_per_point = 64;  // hemisphere rays per sample point
+  int sensor_rays = 4096;   // rays per sensor plane
   DiffuseSky sky = DiffuseSky::perez;
   BelowHorizonMiss below_horizon = BelowHorizonMiss::ground;
-  int spin_up_days = 1;      // repeats of the first day before the period
+  int spin_up_days = 1;  // repeats of the first day before the period
   double indoor_temperature_C = 20.0;
   std::optional<double> deep_soil_temperature_C;  // default: the period's mean air temperature
 };
@@ -68,10 +68,10 @@ struct Ground {
 
 // A building: a footprint extruded vertically from base_height_m to base_height_m + height_m.
 struct Building {
-  int id = 0;                    // unique in the scene
+  int id = 0;                     // unique in the scene
   std::vector<Vec2> footprint_m;  // counter-clockwise seen from above, no repeated closing point
   double base_height_m = 0.0;
-  double height_m = 0.0;         // > 0
+  double height_m = 0.0;  // > 0
   // Direction of the roof's u axis, counter-clockwise from east: a box's rotation_deg, 0 for
   // footprint buildings.
   double roof_u_axis_deg = 0.0;
@@ -131,9 +131,9 @@ struct CityAssignmentReport {
 struct Camera {
   std::string name;
   Vec3 eye_m;
-  Vec3 look_at_m;  // != eye_m
-  Vec3 up{0, 0, 1};  // unit, not parallel to look_at - eye
-  double fov_deg = 60.0;  // vertical field of view, in (0, 180)
+  Vec3 look_at_m;                  // != eye_m
+  Vec3 up{0, 0, 1};                // unit, not parallel to look_at - eye
+  double fov_deg = 60.0;           // vertical field of view, in (0, 180)
   int width = 1280, height = 720;  // pixels
   FileLocation where;
 };

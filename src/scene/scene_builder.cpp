@@ -81,8 +81,9 @@ std::int64_t integer_in_range(const std::optional<Located<std::int64_t>>& value,
                               std::int64_t fallback) {
   if (!value) return fallback;
   if (value->value < low || value->value > high) {
-    throw InputError(value->where, value->label + ": " + attribute + " must be an integer within [" +
-                                       std::to_string(low) + ", " + std::to_string(high) + "]");
+    throw InputError(value->where, value->label + ": " + attribute +
+                                       " must be an integer within [" + std::to_string(low) + ", " +
+                                       std::to_string(high) + "]");
   }
   return value->value;
 }
@@ -104,15 +105,14 @@ PhysicsSettings build_physics(const std::optional<PhysicsDescription>& descripti
   PhysicsSettings physics;
   if (!description) return physics;
   const auto as_int = [](std::int64_t value) { return static_cast<int>(value); };
-  physics.sample_grid_n = as_int(integer_in_range(description->sample_grid_n, "sample_grid_n", 1,
-                                                  64, physics.sample_grid_n));
-  physics.rays_per_point = as_int(integer_in_range(description->rays_per_point,
-                                                   "rays_per_point", 1, 1 << 20,
-                                                   physics.rays_per_point));
-  physics.sensor_rays = as_int(integer_in_range(description->sensor_rays, "sensor_rays", 1,
-                                                1 << 24, physics.sensor_rays));
-  physics.spin_up_days = as_int(integer_in_range(description->spin_up_days, "spin_up_days", 0,
-                                                 30, physics.spin_up_days));
+  physics.sample_grid_n = as_int(
+      integer_in_range(description->sample_grid_n, "sample_grid_n", 1, 64, physics.sample_grid_n));
+  physics.rays_per_point = as_int(integer_in_range(description->rays_per_point, "rays_per_point", 1,
+                                                   1 << 20, physics.rays_per_point));
+  physics.sensor_rays = as_int(
+      integer_in_range(description->sensor_rays, "sensor_rays", 1, 1 << 24, physics.sensor_rays));
+  physics.spin_up_days = as_int(
+      integer_in_range(description->spin_up_days, "spin_up_days", 0, 30, physics.spin_up_days));
   if (description->sky) {
     physics.sky = choice_of(*description->sky, "sky", {"perez", "isotropic"}) == 0
                       ? DiffuseSky::perez
@@ -129,8 +129,9 @@ PhysicsSettings build_physics(const std::optional<PhysicsDescription>& descripti
                                             "indoor_temperature_C", -50, 60, "degrees Celsius");
   }
   if (description->deep_soil_temperature_C) {
-    physics.deep_soil_temperature_C = in_range(
-        description->deep_soil_temperature_C, "deep_soil_temperature_C", -50, 60, "degrees Celsius");
+    physics.deep_soil_temperature_C =
+        in_range(description->deep_soil_temperature_C, "deep_soil_temperature_C", -50, 60,
+                 "degrees Celsius");
   }
   return physics;
 }
@@ -238,22 +239,22 @@ std::vector<Camera> build_cameras(const std::vector<CameraDescription>& descript
     camera.look_at_m = description.look_at.value;
     const Vec3 view = camera.look_at_m - camera.eye_m;
     if (!(length(view) > 0.0)) {
-      throw InputError(description.look_at.where,
-                       description.look_at.label + ": look_at must differ from eye (the "
-                                                   "camera needs a direction to look in)");
+      throw InputError(description.look_at.where, description.look_at.label +
+                                                      ": look_at must differ from eye (the "
+                                                      "camera needs a direction to look in)");
     }
     if (description.up) {
       const Vec3 up = description.up->value;
       if (!(length(up) > 0.0) || length(cross(normalize(view), normalize(up))) < 1e-6) {
-        throw InputError(description.up->where,
-                         description.up->label + ": up must be a non-zero vector not "
-                                                 "parallel to look_at - eye");
+        throw InputError(description.up->where, description.up->label +
+                                                    ": up must be a non-zero vector not "
+                                                    "parallel to look_at - eye");
       }
       camera.up = normalize(up);
     } else if (length(cross(normalize(view), camera.up)) < 1e-6) {
-      throw InputError(description.where,
-                       description.name.label + ": the camera looks straight up or down; give "
-                                                "an up=\"x y z\" not parallel to look_at - eye");
+      throw InputError(description.where, description.name.label +
+                                              ": the camera looks straight up or down; give "
+                                              "an up=\"x y z\" not parallel to look_at - eye");
     }
     if (description.fov_deg) {
       const double fov = description.fov_deg->value;
@@ -264,8 +265,7 @@ std::vector<Camera> build_cameras(const std::vector<CameraDescription>& descript
       camera.fov_deg = fov;
     }
     camera.width = static_cast<int>(integer_in_range(description.width, "width", 1, 16384, 1280));
-    camera.height =
-        static_cast<int>(integer_in_range(description.height, "height", 1, 16384, 720));
+    camera.height = static_cast<int>(integer_in_range(description.height, "height", 1, 16384, 720));
     cameras.push_back(std::move(camera));
   }
   return cameras;
@@ -337,10 +337,9 @@ Scene build_scene(const SceneDescription& description, std::vector<std::string>*
   if (description.ground) scene.ground = build_ground(*description.ground);
   scene.buildings = build_buildings(description, warnings);
   if (uses_building_types(description)) {
-    assign_building_types(description,
-                          building_types ? *building_types
-                                         : materials::BuildingTypeRegistry::standard(),
-                          scene, warnings);
+    assign_building_types(
+        description, building_types ? *building_types : materials::BuildingTypeRegistry::standard(),
+        scene, warnings);
   }
   scene.surfaces = build_surfaces(description.surfaces);
   scene.sensors = build_sensors(description.sensors, scene.buildings);

@@ -22,8 +22,7 @@ namespace urbanray::scene {
 // Building types (genre=, <buildingList>, <cityConfiguration>) are looked up in
 // `building_types`, or in BuildingTypeRegistry::standard() when it is null; the registry is
 // only consulted when the description names a type.
-Scene build_scene(const SceneDescription& description,
-                  std::vector<std::string>* warnings = nullptr,
+Scene build_scene(const SceneDescription& description, std::vector<std::string>* warnings = nullptr,
                   const materials::BuildingTypeRegistry* building_types = nullptr);
 
 }  // namespace urbanray::scene

@@ -45,8 +45,9 @@ sky::SimulationPeriod build_period(const TimeDescription& description, const Loc
   period.end = scene_time(description.end, location);
   if (description.step_min) {
     if (!(description.step_min->value > 0.0)) {
-      throw InputError(description.step_min->where,
-                       description.step_min->label + ": step_min must be a positive number of minutes");
+      throw InputError(
+          description.step_min->where,
+          description.step_min->label + ": step_min must be a positive number of minutes");
     }
     period.step_min = description.step_min->value;
   }
@@ -62,8 +63,8 @@ sky::WeatherSource build_weather(const WeatherDescription& description,
                                  const std::string& scene_path) {
   sky::WeatherSource source;
   source.where = description.where;
-  const int given = (description.epw ? 1 : 0) + (description.umep ? 1 : 0) +
-                    (description.clear_sky ? 1 : 0);
+  const int given =
+      (description.epw ? 1 : 0) + (description.umep ? 1 : 0) + (description.clear_sky ? 1 : 0);
   if (given != 1) {
     throw InputError(description.where,
                      "<weather>: expected exactly one of epw=\"file.epw\", umep=\"MetFile.txt\" "
@@ -88,8 +89,10 @@ sky::WeatherSource build_weather(const WeatherDescription& description,
                           "air_temperature_min_C (degrees C)");
     cycle.max_C = checked(description.air_temperature_max_C, cycle.max_C, -90.0, 60.0,
                           "air_temperature_max_C (degrees C)");
-    cycle.hour_of_min = checked(description.hour_of_min, cycle.hour_of_min, 0.0, 24.0, "hour_of_min");
-    cycle.hour_of_max = checked(description.hour_of_max, cycle.hour_of_max, 0.0, 24.0, "hour_of_max");
+    cycle.hour_of_min =
+        checked(description.hour_of_min, cycle.hour_of_min, 0.0, 24.0, "hour_of_min");
+    cycle.hour_of_max =
+        checked(description.hour_of_max, cycle.hour_of_max, 0.0, 24.0, "hour_of_max");
     if (cycle.max_C < cycle.min_C) {
       throw InputError(description.where,
                        "<weather>: air_temperature_max_C is below air_temperature_min_C");
@@ -101,8 +104,8 @@ sky::WeatherSource build_weather(const WeatherDescription& description,
     weather.relative_humidity_percent =
         checked(description.relative_humidity_percent, weather.relative_humidity_percent, 0.0,
                 100.0, "relative_humidity_percent");
-    weather.wind_speed_m_s =
-        checked(description.wind_speed_m_s, weather.wind_speed_m_s, 0.0, 100.0, "wind_speed_m_s (m/s)");
+    weather.wind_speed_m_s = checked(description.wind_speed_m_s, weather.wind_speed_m_s, 0.0, 100.0,
+                                     "wind_speed_m_s (m/s)");
     return source;
   }
 

@@ -18,9 +18,9 @@ namespace urbanray::simulation {
 class Simulation;
 
 struct StepContext {
-  std::size_t index = 0;       // 0-based step number
-  std::size_t count = 0;       // steps in the run
-  double step_s = 3600.0;      // length of the step
+  std::size_t index = 0;                      // 0-based step number
+  std::size_t count = 0;                      // steps in the run
+  double step_s = 3600.0;                     // length of the step
   const sky::ForcingStep* forcing = nullptr;  // the sun and weather of this step
   // A spin-up step (a repeat of the first day before the period, so that results do not
   // depend on the initial temperatures): models evolve their state but write no output.

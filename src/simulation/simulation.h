@@ -23,8 +23,7 @@ class Simulation {
   // length (patches x materials; one per patch with material detail off).
   // The first spin_up_steps of `forcing` are spin-up (StepContext::spin_up).
   Simulation(const mesh::Mesh& mesh, std::size_t element_count, const rt::RayTracer& tracer,
-             std::vector<sky::ForcingStep> forcing, double step_s,
-             std::size_t spin_up_steps = 0);
+             std::vector<sky::ForcingStep> forcing, double step_s, std::size_t spin_up_steps = 0);
 
   // Joins a model at the end of the pipeline and returns it, so that later models can be
   // given its field handles.

@@ -18,9 +18,8 @@ void validate(const DailyTemperatureCycle& cycle) {
   const auto is_hour = [](double h) { return std::isfinite(h) && h >= 0.0 && h < 24.0; };
   if (!is_hour(cycle.hour_of_min) || !is_hour(cycle.hour_of_max) ||
       !(cycle.hour_of_min < cycle.hour_of_max)) {
-    throw InputError("clear sky air temperature hour_of_min=\"" +
-                     format_number(cycle.hour_of_min) + "\" hour_of_max=\"" +
-                     format_number(cycle.hour_of_max) +
+    throw InputError("clear sky air temperature hour_of_min=\"" + format_number(cycle.hour_of_min) +
+                     "\" hour_of_max=\"" + format_number(cycle.hour_of_max) +
                      "\": expected hours in [0, 24) with the minimum before the maximum "
                      "(defaults 5 and 15)");
   }

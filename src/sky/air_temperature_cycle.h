@@ -22,8 +22,9 @@ void validate(const DailyTemperatureCycle& cycle);
 // Shape: the sinusoidal daily cycle (Campbell, G. S. & Norman, J. M. (1998), An Introduction to
 // Environmental Biophysics, 2nd ed., Springer, section 2.2) split into two half-cosines so that
 // the extremes fall at the stated hours:
-//   rising, t_min <= t <= t_max:   T = Tmin + (Tmax - Tmin) (1 - cos(pi (t - t_min) / (t_max - t_min))) / 2
-//   falling, t_max <= t <= t_min + 24: T = Tmax - (Tmax - Tmin) (1 - cos(pi (t - t_max) / (t_min + 24 - t_max))) / 2
+//   rising, t_min <= t <= t_max:   T = Tmin + (Tmax - Tmin) (1 - cos(pi (t - t_min) / (t_max -
+//   t_min))) / 2 falling, t_max <= t <= t_min + 24: T = Tmax - (Tmax - Tmin) (1 - cos(pi (t -
+//   t_max) / (t_min + 24 - t_max))) / 2
 // Both halves have zero slope at the extremes, so T is smooth there too; with t_max - t_min
 // = 12 h it is exactly a sinusoid.
 double air_temperature_C(const DailyTemperatureCycle& cycle, double hour_of_day);

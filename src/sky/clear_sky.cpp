@@ -31,8 +31,8 @@ double relative_air_mass(double zenith_deg) {
   UR_CHECK(std::isfinite(zenith_deg) && zenith_deg >= 0.0, "zenith is a finite angle >= 0");
   if (zenith_deg > 90.0) return std::numeric_limits<double>::infinity();
   // Kasten & Young (1989), their approximation formula.
-  return 1.0 / (std::cos(zenith_deg * kDegToRad) +
-                0.50572 * std::pow(96.07995 - zenith_deg, -1.6364));
+  return 1.0 /
+         (std::cos(zenith_deg * kDegToRad) + 0.50572 * std::pow(96.07995 - zenith_deg, -1.6364));
 }
 
 void validate(const ClearSkyParameters& parameters) {
@@ -73,8 +73,7 @@ ClearSkyIrradiance ineichen_perez_clear_sky(double zenith_deg, int day_of_year,
   // that the diffuse part never goes negative.
   const double b = 0.664 + 0.163 / fh1;
   const double dni_model = b * i0 * std::exp(-0.09 * am * (tl - 1.0));
-  const double beam_fraction =
-      1.0 - (0.1 - 0.2 * std::exp(-tl)) / (0.1 + 0.882 / fh1);
+  const double beam_fraction = 1.0 - (0.1 - 0.2 * std::exp(-tl)) / (0.1 + 0.882 / fh1);
   const double dni_bound = ghi * std::max(beam_fraction, 0.0) / cos_z;
   const double dni = std::max(std::min(dni_model, dni_bound), 0.0);
 

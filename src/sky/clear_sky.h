@@ -32,8 +32,8 @@ double extraterrestrial_normal_irradiance_W_m2(int day_of_year);
 double relative_air_mass(double zenith_deg);
 
 struct ClearSkyParameters {
-  double elevation_m = 0.0;                          // site altitude above sea level
-  double linke_turbidity = kDefaultLinkeTurbidity;   // air-mass-2 Linke turbidity, >= 1
+  double elevation_m = 0.0;                         // site altitude above sea level
+  double linke_turbidity = kDefaultLinkeTurbidity;  // air-mass-2 Linke turbidity, >= 1
   // Ineichen & Perez's corrigendum (Solar Energy 73(4), 311) multiplies GHI by
   // exp(0.01 AM^1.8). It raises GHI without bound as the sun nears the horizon (at zenith 89
   // with TL 3 GHI rises from about 1 to 39 W/m2), so it is off by default; the paper's main

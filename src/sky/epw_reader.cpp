@@ -22,10 +22,14 @@ constexpr int kHeaderLines = 8;
 constexpr std::size_t kDataFields = 35;
 
 // The header lines in the order the EPW data dictionary gives them.
-constexpr std::array<std::string_view, kHeaderLines> kHeaderNames = {
-    "LOCATION",           "DESIGN CONDITIONS",         "TYPICAL/EXTREME PERIODS",
-    "GROUND TEMPERATURES", "HOLIDAYS/DAYLIGHT SAVINGS", "COMMENTS 1",
-    "COMMENTS 2",         "DATA PERIODS"};
+constexpr std::array<std::string_view, kHeaderLines> kHeaderNames = {"LOCATION",
+                                                                     "DESIGN CONDITIONS",
+                                                                     "TYPICAL/EXTREME PERIODS",
+                                                                     "GROUND TEMPERATURES",
+                                                                     "HOLIDAYS/DAYLIGHT SAVINGS",
+                                                                     "COMMENTS 1",
+                                                                     "COMMENTS 2",
+                                                                     "DATA PERIODS"};
 
 std::string trimmed(std::string_view text) {
   constexpr std::string_view kBlanks = " \t";
@@ -110,8 +114,8 @@ class EpwParser {
                          "HOLIDAYS/DAYLIGHT SAVINGS, COMMENTS 1, COMMENTS 2, DATA PERIODS)");
   }
 
-  double location_number(const TextLine& line, const TextField& field, const char* what,
-                         double low, double high, const char* unit) const {
+  double location_number(const TextLine& line, const TextField& field, const char* what, double low,
+                         double high, const char* unit) const {
     const auto value = parse_finite_double(field.text);
     const std::string range = format_number(low) + " to " + format_number(high) + " " + unit;
     if (!value) {
@@ -120,9 +124,9 @@ class EpwParser {
                            trimmed(field.text) + "'; valid: " + range);
     }
     if (*value < low || *value > high) {
-      throw InputError(at(line.number, field.column),
-                       std::string("LOCATION ") + what + ": " + trimmed(field.text) +
-                           " is out of range; valid: " + range);
+      throw InputError(at(line.number, field.column), std::string("LOCATION ") + what + ": " +
+                                                          trimmed(field.text) +
+                                                          " is out of range; valid: " + range);
     }
     return *value;
   }
@@ -155,8 +159,8 @@ class EpwParser {
     }
   }
 
-  int date_field(const TextLine& line, const TextField& field, std::size_t index,
-                 const char* what, int low, int high, const std::string& context = {}) const {
+  int date_field(const TextLine& line, const TextField& field, std::size_t index, const char* what,
+                 int low, int high, const std::string& context = {}) const {
     const auto value = parse_int(field.text);
     const std::string head = "field " + std::to_string(index) + " (" + what + "): ";
     if (!value) {
@@ -182,8 +186,8 @@ class EpwParser {
     std::optional<double> WeatherRecord::*member;
   };
 
-  void read_value(const TextLine& line, const std::vector<TextField>& fields,
-                  const ValueSpec& spec, WeatherRecord& record) const {
+  void read_value(const TextLine& line, const std::vector<TextField>& fields, const ValueSpec& spec,
+                  WeatherRecord& record) const {
     const TextField& field = fields[spec.index];
     const std::string head =
         "field " + std::to_string(spec.index) + " (" + spec.name + ", " + spec.unit + "): ";
@@ -206,17 +210,16 @@ class EpwParser {
   WeatherRecord parse_row(const TextLine& line) const {
     const std::vector<TextField> fields = detail::split_csv(line.text, at(line.number, 0));
     if (fields.size() != kDataFields) {
-      throw InputError(at(line.number, 0), "EPW data row: expected 35 fields, got " +
-                                               std::to_string(fields.size()));
+      throw InputError(at(line.number, 0),
+                       "EPW data row: expected 35 fields, got " + std::to_string(fields.size()));
     }
     WeatherRecord record;
     record.where = at(line.number, 0);
     record.year = date_field(line, fields[0], 0, "year", 1, 9999);
     record.month = date_field(line, fields[1], 1, "month", 1, 12);
-    record.day = date_field(line, fields[2], 2, "day", 1,
-                            days_in_month(record.year, record.month),
-                            " for month " + std::to_string(record.month) + " of " +
-                                std::to_string(record.year));
+    record.day = date_field(
+        line, fields[2], 2, "day", 1, days_in_month(record.year, record.month),
+        " for month " + std::to_string(record.month) + " of " + std::to_string(record.year));
     record.hour = date_field(line, fields[3], 3, "hour", 1, 24);
     record.minute = date_field(line, fields[4], 4, "minute", 0, 60);
 

@@ -22,7 +22,9 @@ constexpr double kPi = 3.14159265358979323846;
 
 // Standard-atmosphere pressure at an elevation, for the refraction correction when the file
 // gives none: the barometric formula with an 8.4 km scale height (isothermal approximation).
-double standard_pressure_mbar(double elevation_m) { return 1013.25 * std::exp(-elevation_m / 8434.5); }
+double standard_pressure_mbar(double elevation_m) {
+  return 1013.25 * std::exp(-elevation_m / 8434.5);
+}
 
 SolarPosition sun_at(const Site& site, const LocalDateTime& time, double temperature_C,
                      double pressure_mbar) {
@@ -41,10 +43,10 @@ double hours_after_midnight(const LocalDateTime& time) {
 }
 
 [[noreturn]] void missing(const WeatherRecord& record, const std::string& what) {
-  throw InputError(record.where, "the weather file gives no " + what + " for " +
-                                     std::to_string(record.month) + "/" + std::to_string(record.day) +
-                                     " hour " + std::to_string(record.hour) +
-                                     "; expected a value (it is missing in this row)");
+  throw InputError(record.where,
+                   "the weather file gives no " + what + " for " + std::to_string(record.month) +
+                       "/" + std::to_string(record.day) + " hour " + std::to_string(record.hour) +
+                       "; expected a value (it is missing in this row)");
 }
 
 ForcingStep from_record(const Site& site, const LocalDateTime& time, double step_min,
@@ -66,8 +68,8 @@ ForcingStep from_record(const Site& site, const LocalDateTime& time, double step
   } else {
     step.sun_time = time;
   }
-  const double pressure_mbar = record.pressure_Pa ? *record.pressure_Pa / 100.0
-                                                  : standard_pressure_mbar(site.elevation_m);
+  const double pressure_mbar =
+      record.pressure_Pa ? *record.pressure_Pa / 100.0 : standard_pressure_mbar(site.elevation_m);
   const SolarPosition sun = sun_at(site, step.sun_time, step.air_temperature_C, pressure_mbar);
   step.sun_zenith_deg = sun.apparent_zenith_deg;
   step.sun_azimuth_deg = sun.azimuth_deg;
@@ -81,9 +83,9 @@ ForcingStep from_record(const Site& site, const LocalDateTime& time, double step
     step.dhi_W_m2 = *dhi;
     step.ghi_W_m2 = ghi ? *ghi : *dni * cos_zenith + *dhi;
   } else if (ghi) {
-    const IrradianceSplit split = split_global_erbs(
-        *ghi, step.sun_zenith_deg, day_of_year(step.sun_time.year, step.sun_time.month,
-                                               step.sun_time.day));
+    const IrradianceSplit split =
+        split_global_erbs(*ghi, step.sun_zenith_deg,
+                          day_of_year(step.sun_time.year, step.sun_time.month, step.sun_time.day));
     step.ghi_W_m2 = *ghi;
     step.dni_W_m2 = split.dni_W_m2;
     step.dhi_W_m2 = split.dhi_W_m2;
@@ -97,9 +99,9 @@ ForcingStep from_record(const Site& site, const LocalDateTime& time, double step
     const double dew_point =
         record.dew_point_C ? *record.dew_point_C
                            : dew_point_C(step.air_temperature_C, step.relative_humidity_percent);
-    step.sky_longwave_W_m2 = energyplus_sky_longwave_W_m2(
-        step.air_temperature_C + kKelvin, dew_point + kKelvin,
-        record.opaque_sky_cover_tenths.value_or(0.0));
+    step.sky_longwave_W_m2 =
+        energyplus_sky_longwave_W_m2(step.air_temperature_C + kKelvin, dew_point + kKelvin,
+                                     record.opaque_sky_cover_tenths.value_or(0.0));
   }
   return step;
 }
@@ -130,7 +132,8 @@ ForcingStep clear_sky_step(const Site& site, const LocalDateTime& time,
   return step;
 }
 
-void warn_if_far(const Site& site, const WeatherSeries& series, std::vector<std::string>* warnings) {
+void warn_if_far(const Site& site, const WeatherSeries& series,
+                 std::vector<std::string>* warnings) {
   if (warnings == nullptr || !series.site.latitude_deg || !series.site.longitude_deg) return;
   const double dlat = std::abs(*series.site.latitude_deg - site.latitude_deg);
   double dlon = std::abs(*series.site.longitude_deg - site.longitude_deg);
@@ -171,10 +174,11 @@ std::vector<ForcingStep> compute_forcing(const Site& site, const SimulationPerio
                                    : read_umep_met(source.file, site.utc_offset_h);
   warn_if_far(site, series, warnings);
   if (series.site.utc_offset_h && *series.site.utc_offset_h != site.utc_offset_h) {
-    throw InputError(FileLocation{series.source, 1, 0},
-                     "the weather file's time zone (UTC" + format_number(*series.site.utc_offset_h) +
-                         " h) differs from the scene's utc_offset_h (" +
-                         format_number(site.utc_offset_h) + " h); expected the same local standard time");
+    throw InputError(
+        FileLocation{series.source, 1, 0},
+        "the weather file's time zone (UTC" + format_number(*series.site.utc_offset_h) +
+            " h) differs from the scene's utc_offset_h (" + format_number(site.utc_offset_h) +
+            " h); expected the same local standard time");
   }
   for (std::size_t i = 0; i < count; ++i) {
     const LocalDateTime time = period.step_time(i);

@@ -20,9 +20,9 @@ struct Site {
 };
 
 struct ForcingStep {
-  LocalDateTime time;           // the step, local standard time
-  LocalDateTime sun_time;       // when the sun was taken (see compute_forcing)
-  double sun_zenith_deg = 0.0;  // topocentric, with refraction (the SPA paper's zenith angle)
+  LocalDateTime time;            // the step, local standard time
+  LocalDateTime sun_time;        // when the sun was taken (see compute_forcing)
+  double sun_zenith_deg = 0.0;   // topocentric, with refraction (the SPA paper's zenith angle)
   double sun_azimuth_deg = 0.0;  // clockwise from north
   double dni_W_m2 = 0.0;         // direct normal
   double dhi_W_m2 = 0.0;         // diffuse horizontal

@@ -52,11 +52,11 @@ double perez_relative_radiance(const PerezCoefficients& coefficients, double zet
 
 // The sky state Perez needs.
 struct PerezSkyInput {
-  double dhi_W_m2 = 0.0;          // diffuse horizontal irradiance
-  double dni_W_m2 = 0.0;          // direct normal irradiance
-  double sun_zenith_deg = 0.0;    // true (or apparent) solar zenith
-  double sun_azimuth_deg = 0.0;   // clockwise from north
-  int day_of_year = 1;            // for the extraterrestrial irradiance in Delta
+  double dhi_W_m2 = 0.0;         // diffuse horizontal irradiance
+  double dni_W_m2 = 0.0;         // direct normal irradiance
+  double sun_zenith_deg = 0.0;   // true (or apparent) solar zenith
+  double sun_azimuth_deg = 0.0;  // clockwise from north
+  int day_of_year = 1;           // for the extraterrestrial irradiance in Delta
 };
 
 // Unit vector toward (zenith, azimuth) in the world frame.
@@ -67,7 +67,7 @@ struct SkyPatch {
   Vec3 direction;                 // centre, unit vector
   double altitude_min_deg = 0.0;  // bounds of the patch (altitude = 90 - zenith)
   double altitude_max_deg = 0.0;
-  double azimuth_min_deg = 0.0;   // may be negative (the first patch straddles north)
+  double azimuth_min_deg = 0.0;  // may be negative (the first patch straddles north)
   double azimuth_max_deg = 0.0;
   double solid_angle_sr = 0.0;
 };

@@ -22,9 +22,8 @@ std::size_t SimulationPeriod::step_count() const {
 }
 
 LocalDateTime SimulationPeriod::step_time(std::size_t step) const {
-  const double from_midnight_s =
-      start.hour * 3600.0 + start.minute * 60.0 + start.second +
-      static_cast<double>(step) * step_min * 60.0;
+  const double from_midnight_s = start.hour * 3600.0 + start.minute * 60.0 + start.second +
+                                 static_cast<double>(step) * step_min * 60.0;
   return local_midnight_plus(start, from_midnight_s);
 }
 

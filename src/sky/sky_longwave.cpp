@@ -11,7 +11,7 @@ double energyplus_sky_emissivity(double dew_point_K, double opaque_sky_cover_ten
   UR_CHECK(opaque_sky_cover_tenths >= 0.0 && opaque_sky_cover_tenths <= 10.0,
            "opaque sky cover in tenths, 0..10");
   const double n = opaque_sky_cover_tenths;
-  const double clear = 0.787 + 0.764 * std::log(dew_point_K / 273.0);  // Clark & Allen
+  const double clear = 0.787 + 0.764 * std::log(dew_point_K / 273.0);     // Clark & Allen
   const double cloud = 1.0 + n * (0.0224 + n * (-0.0035 + n * 0.00028));  // Walton
   return clear * cloud;
 }
@@ -35,8 +35,8 @@ double vapour_pressure_hPa(double temperature_C, double relative_humidity_pct) {
 
 double dew_point_C(double temperature_C, double relative_humidity_pct) {
   UR_CHECK(relative_humidity_pct > 0.0 && relative_humidity_pct <= 100.0, "RH in (0, 100] %");
-  const double g = std::log(relative_humidity_pct / 100.0) +
-                   17.625 * temperature_C / (243.04 + temperature_C);
+  const double g =
+      std::log(relative_humidity_pct / 100.0) + 17.625 * temperature_C / (243.04 + temperature_C);
   return 243.04 * g / (17.625 - g);
 }
 

@@ -42,8 +42,9 @@ constexpr std::size_t kColumns = 24;
 constexpr double kMissing = -999.0;
 
 constexpr std::array<const char*, kColumns> kColumnNames = {
-    "iy",   "id",  "it",    "imin",  "Q*",  "QH",  "QE",  "Qs",  "Qf",     "Wind",  "RH",  "Td",
-    "press", "rain", "Kdn", "snow", "ldown", "fcld", "wuh", "xsmd", "lai_hr", "Kdiff", "Kdir", "Wd"};
+    "iy",    "id",   "it",  "imin", "Q*",     "QH",    "QE",   "Qs",
+    "Qf",    "Wind", "RH",  "Td",   "press",  "rain",  "Kdn",  "snow",
+    "ldown", "fcld", "wuh", "xsmd", "lai_hr", "Kdiff", "Kdir", "Wd"};
 
 class UmepParser {
  public:
@@ -135,15 +136,15 @@ class UmepParser {
 
   WeatherRecord parse_row(const TextLine& line, const std::vector<TextWord>& words) const {
     if (words.size() != kColumns) {
-      throw InputError(at(line.number, 0), "UMEP met row: expected 24 fields, got " +
-                                               std::to_string(words.size()));
+      throw InputError(at(line.number, 0),
+                       "UMEP met row: expected 24 fields, got " + std::to_string(words.size()));
     }
     WeatherRecord record;
     record.where = at(line.number, 0);
     record.year = whole(line, words[0], 0, 1, 9999);
     const int days = is_leap_year(record.year) ? 366 : 365;
-    const int day_of_year = whole(line, words[1], 1, 1, days,
-                                  " for " + std::to_string(record.year));
+    const int day_of_year =
+        whole(line, words[1], 1, 1, days, " for " + std::to_string(record.year));
     const int it = whole(line, words[2], 2, 0, 23);
     whole(line, words[3], 3, 0, 59);  // imin: checked, not used (see the top of this file)
     int month = 1;

@@ -26,9 +26,10 @@ const WeatherRecord* find_exact(const WeatherSeries& series, int month, int day,
   // calendar with and without February 29, before scanning.
   const WeatherRecord& first = records.front();
   for (const bool leap : {false, true}) {
-    const long long offset_h =
-        (static_cast<long long>(day_of_year(month, day, leap)) -
-         day_of_year(first.month, first.day, leap)) * 24 + (hour - first.hour);
+    const long long offset_h = (static_cast<long long>(day_of_year(month, day, leap)) -
+                                day_of_year(first.month, first.day, leap)) *
+                                   24 +
+                               (hour - first.hour);
     if (offset_h >= 0 && offset_h < static_cast<long long>(records.size())) {
       const WeatherRecord& guess = records[static_cast<std::size_t>(offset_h)];
       if (holds(guess, month, day, hour)) {
@@ -50,8 +51,8 @@ const WeatherRecord* find_exact(const WeatherSeries& series, int month, int day,
   return nullptr;
 }
 
-std::optional<double> lerp(const std::optional<double>& at_start, const std::optional<double>& at_end,
-                           double fraction) {
+std::optional<double> lerp(const std::optional<double>& at_start,
+                           const std::optional<double>& at_end, double fraction) {
   if (!at_start || !at_end) return at_end;
   return *at_start + (*at_end - *at_start) * fraction;
 }

@@ -71,7 +71,8 @@ std::vector<TextField> split_csv(std::string_view line, const FileLocation& wher
       }
       // Anything between the closing quote and the next comma is kept (blanks, mostly).
       const std::size_t comma = line.find(',', j);
-      field.text += std::string(line.substr(j, comma == std::string_view::npos ? comma : comma - j));
+      field.text +=
+          std::string(line.substr(j, comma == std::string_view::npos ? comma : comma - j));
       fields.push_back(std::move(field));
       if (comma == std::string_view::npos) break;
       i = comma + 1;

@@ -4,8 +4,8 @@
 
 namespace urbanray::viewer {
 
-void add_pass(const render::Renderer& renderer, const ViewSource& source, const FrameRequest& request,
-              std::uint64_t seed, render::ImageFilm& film) {
+void add_pass(const render::Renderer& renderer, const ViewSource& source,
+              const FrameRequest& request, std::uint64_t seed, render::ImageFilm& film) {
   const ViewState& view = request.view;
   if (!is_field_mode(view.mode)) {
     render::VisualSettings visual;
@@ -31,7 +31,9 @@ void add_pass(const render::Renderer& renderer, const ViewSource& source, const 
 std::optional<render::ColourBar> colour_bar_of(const ViewSource& source, const ViewState& view) {
   if (!is_field_mode(view.mode)) return std::nullopt;
   const FieldView field = source.field(view.mode, view.step, view.material_detail);
-  return render::ColourBar{.colour_map = field.colour_map, .range = field.range, .label = field.label,
+  return render::ColourBar{.colour_map = field.colour_map,
+                           .range = field.range,
+                           .label = field.label,
                            .unit = field.unit};
 }
 

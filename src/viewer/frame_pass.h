@@ -17,8 +17,8 @@ namespace urbanray::viewer {
 // Adds one sample per pixel of request.camera (of the film's size) with this seed: visual
 // mode through Renderer::accumulate_visual with the source's sun direction at the step, a
 // field mode through Renderer::accumulate_field with the source's values, elements and range.
-void add_pass(const render::Renderer& renderer, const ViewSource& source, const FrameRequest& request,
-              std::uint64_t seed, render::ImageFilm& film);
+void add_pass(const render::Renderer& renderer, const ViewSource& source,
+              const FrameRequest& request, std::uint64_t seed, render::ImageFilm& film);
 
 // The colour bar of a field mode's picture (its label, unit, range, colour map), nothing for
 // the visual mode.

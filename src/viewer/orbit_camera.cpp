@@ -17,12 +17,13 @@ double wrap_angle(double angle_rad) {
 
 }  // namespace
 
-OrbitCamera::OrbitCamera(const render::Camera& camera) : target_(camera.look_at), fov_deg_(camera.fov_deg) {
+OrbitCamera::OrbitCamera(const render::Camera& camera)
+    : target_(camera.look_at), fov_deg_(camera.fov_deg) {
   UR_CHECK(!camera.problem(), "the orbit starts from a valid camera");
   const Vec3 offset = camera.eye - camera.look_at;  // target -> eye
   distance_m_ = std::clamp(length(offset), kMinDistance_m, kMaxDistance_m);
-  pitch_rad_ = std::clamp(std::asin(std::clamp(offset.z / length(offset), -1.0, 1.0)), -kMaxPitch_rad,
-                          kMaxPitch_rad);
+  pitch_rad_ = std::clamp(std::asin(std::clamp(offset.z / length(offset), -1.0, 1.0)),
+                          -kMaxPitch_rad, kMaxPitch_rad);
   // The view looks along -offset; straight down (no horizontal part) it keeps yaw 0: north up.
   const bool vertical = offset.x == 0.0 && offset.y == 0.0;
   yaw_rad_ = vertical ? 0.0 : wrap_angle(std::atan2(-offset.x, -offset.y));
@@ -48,7 +49,9 @@ void OrbitCamera::orbit(double d_yaw_rad, double d_pitch_rad) {
   pitch_rad_ = std::clamp(pitch_rad_ + d_pitch_rad, -kMaxPitch_rad, kMaxPitch_rad);
 }
 
-void OrbitCamera::pan(double d_right_m, double d_up_m) { target_ += right() * d_right_m + up() * d_up_m; }
+void OrbitCamera::pan(double d_right_m, double d_up_m) {
+  target_ += right() * d_right_m + up() * d_up_m;
+}
 
 void OrbitCamera::zoom(double factor) {
   UR_CHECK(factor > 0.0, "a zoom factor is positive");
@@ -71,12 +74,17 @@ void OrbitCamera::zoom_by_scroll(double steps) { zoom(std::pow(kZoomPerScrollSte
 double OrbitCamera::metres_per_pixel(int viewport_height_px) const {
   // The image plane at the target's depth is 2 d tan(fov / 2) high (pinhole camera).
   const double half_fov_rad = 0.5 * fov_deg_ * std::numbers::pi / 180.0;
-  return 2.0 * distance_m_ * std::tan(half_fov_rad) / static_cast<double>(std::max(viewport_height_px, 1));
+  return 2.0 * distance_m_ * std::tan(half_fov_rad) /
+         static_cast<double>(std::max(viewport_height_px, 1));
 }
 
 render::Camera OrbitCamera::camera(int width, int height) const {
-  return render::Camera{.eye = eye(), .look_at = target_, .up = {0.0, 0.0, 1.0}, .fov_deg = fov_deg_,
-                        .width = width, .height = height};
+  return render::Camera{.eye = eye(),
+                        .look_at = target_,
+                        .up = {0.0, 0.0, 1.0},
+                        .fov_deg = fov_deg_,
+                        .width = width,
+                        .height = height};
 }
 
 }  // namespace urbanray::viewer

@@ -16,7 +16,8 @@ ProgressiveFilm::ProgressiveFilm(int sample_cap) : sample_cap_(sample_cap) {
 }
 
 std::optional<std::uint64_t> ProgressiveFilm::begin_frame(const FrameRequest& request) {
-  UR_CHECK(request.camera.width >= 1 && request.camera.height >= 1, "a frame has at least one pixel");
+  UR_CHECK(request.camera.width >= 1 && request.camera.height >= 1,
+           "a frame has at least one pixel");
   if (!shown_ || !same_picture(*shown_, request)) {
     shown_ = request;
     film_ = render::ImageFilm(request.camera.width, request.camera.height);

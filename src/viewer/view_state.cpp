@@ -8,7 +8,8 @@
 namespace urbanray::viewer {
 namespace {
 
-ActionOutcome select_mode(ViewState& state, render::RenderMode mode, std::span<const render::RenderMode> available) {
+ActionOutcome select_mode(ViewState& state, render::RenderMode mode,
+                          std::span<const render::RenderMode> available) {
   if (std::find(available.begin(), available.end(), mode) == available.end()) {
     return {false, "no " + std::string(to_string(mode)) + " field to show (view a run: --run DIR)"};
   }
@@ -20,8 +21,9 @@ ActionOutcome select_mode(ViewState& state, render::RenderMode mode, std::span<c
 ActionOutcome next_mode(ViewState& state, std::span<const render::RenderMode> available) {
   UR_CHECK(!available.empty(), "the viewer has at least the visual mode");
   const auto current = std::find(available.begin(), available.end(), state.mode);
-  const auto next = (current == available.end() || current + 1 == available.end()) ? available.begin()
-                                                                                   : current + 1;
+  const auto next = (current == available.end() || current + 1 == available.end())
+                        ? available.begin()
+                        : current + 1;
   if (*next == state.mode) return {};
   state.mode = *next;
   return {true, {}};
@@ -42,12 +44,18 @@ ActionOutcome apply(ViewState& state, ViewAction action, const ViewChoices& choi
   const int step_count = choices.step_count;
   switch (action) {
     case ViewAction::next_mode: return next_mode(state, available_modes);
-    case ViewAction::show_visual: return select_mode(state, render::RenderMode::visual, available_modes);
-    case ViewAction::show_temperature: return select_mode(state, render::RenderMode::temperature, available_modes);
-    case ViewAction::show_shortwave: return select_mode(state, render::RenderMode::shortwave, available_modes);
-    case ViewAction::show_longwave: return select_mode(state, render::RenderMode::longwave, available_modes);
-    case ViewAction::show_sky_view: return select_mode(state, render::RenderMode::sky_view, available_modes);
-    case ViewAction::show_sunlit: return select_mode(state, render::RenderMode::sunlit, available_modes);
+    case ViewAction::show_visual:
+      return select_mode(state, render::RenderMode::visual, available_modes);
+    case ViewAction::show_temperature:
+      return select_mode(state, render::RenderMode::temperature, available_modes);
+    case ViewAction::show_shortwave:
+      return select_mode(state, render::RenderMode::shortwave, available_modes);
+    case ViewAction::show_longwave:
+      return select_mode(state, render::RenderMode::longwave, available_modes);
+    case ViewAction::show_sky_view:
+      return select_mode(state, render::RenderMode::sky_view, available_modes);
+    case ViewAction::show_sunlit:
+      return select_mode(state, render::RenderMode::sunlit, available_modes);
     case ViewAction::previous_step: return step_by(state, -1, step_count);
     case ViewAction::next_step: return step_by(state, +1, step_count);
     case ViewAction::toggle_detail:

@@ -19,8 +19,8 @@ struct ViewState {
 
 // What a key asks for (key_bindings.h maps GLFW key codes to these).
 enum class ViewAction : std::uint8_t {
-  next_mode,         // cycle through the modes the source has
-  show_visual,       // select a mode directly
+  next_mode,    // cycle through the modes the source has
+  show_visual,  // select a mode directly
   show_temperature,
   show_shortwave,
   show_longwave,
@@ -42,15 +42,16 @@ struct ActionOutcome {
 
 // What the state can be set to, as the view source has it.
 struct ViewChoices {
-  std::vector<render::RenderMode> modes{render::RenderMode::visual};  // in cycling order, visual first
-  int step_count = 1;                             // >= 1
-  bool material_detail = true;  // whether per-element fields differ from per-patch ones
+  std::vector<render::RenderMode> modes{
+      render::RenderMode::visual};  // in cycling order, visual first
+  int step_count = 1;               // >= 1
+  bool material_detail = true;      // whether per-element fields differ from per-patch ones
 };
 
 // Applies an action to the state: modes cycle through choices.modes (in their order), a mode
 // not among them is refused with a notice, steps wrap around [0, step_count), detail toggles
-// (refused with a notice in a field mode when the source has none). Screenshot, reset and quit leave the
-// state as it is.
+// (refused with a notice in a field mode when the source has none). Screenshot, reset and quit
+// leave the state as it is.
 ActionOutcome apply(ViewState& state, ViewAction action, const ViewChoices& choices);
 
 }  // namespace urbanray::viewer

@@ -26,7 +26,8 @@ ViewChoices choices_of(const ViewSource& source) {
 }  // namespace
 
 ViewerSession::ViewerSession(const render::Renderer& renderer, const ViewSource& source,
-                             const render::Camera& initial_camera, ViewState initial_view, int sample_cap)
+                             const render::Camera& initial_camera, ViewState initial_view,
+                             int sample_cap)
     : renderer_(renderer),
       source_(source),
       initial_camera_(initial_camera),
@@ -35,8 +36,9 @@ ViewerSession::ViewerSession(const render::Renderer& renderer, const ViewSource&
       choices_(choices_of(source)),
       film_(sample_cap) {
   UR_CHECK(source.step_count() >= 1, "a view source has at least one step");
-  UR_CHECK(std::find(choices_.modes.begin(), choices_.modes.end(), view_.mode) != choices_.modes.end(),
-           "the viewer starts in a mode its source has");
+  UR_CHECK(
+      std::find(choices_.modes.begin(), choices_.modes.end(), view_.mode) != choices_.modes.end(),
+      "the viewer starts in a mode its source has");
   view_.step = std::clamp(view_.step, 0, source.step_count() - 1);
 }
 
@@ -69,7 +71,8 @@ void ViewerSession::on_cursor_moved(double x_px, double y_px, int display_height
   if (dragging_[static_cast<int>(MouseButton::left)]) {
     orbit_.orbit_by_drag(dx, dy);
     camera_changed(now_s);
-  } else if (dragging_[static_cast<int>(MouseButton::right)] || dragging_[static_cast<int>(MouseButton::middle)]) {
+  } else if (dragging_[static_cast<int>(MouseButton::right)] ||
+             dragging_[static_cast<int>(MouseButton::middle)]) {
     orbit_.pan_by_drag(dx, dy, display_height_px);
     camera_changed(now_s);
   }
@@ -94,9 +97,10 @@ FramePictures ViewerSession::render_frame(int display_width, int display_height,
     pictures.pass_added = true;
     if (have_last_pass_ && now_s > last_pass_time_s_) {
       const double rate = 1.0 / (now_s - last_pass_time_s_);
-      frames_per_second_ = frames_per_second_ == 0.0
-                               ? rate
-                               : (1.0 - kFrameRateSmoothing) * frames_per_second_ + kFrameRateSmoothing * rate;
+      frames_per_second_ =
+          frames_per_second_ == 0.0
+              ? rate
+              : (1.0 - kFrameRateSmoothing) * frames_per_second_ + kFrameRateSmoothing * rate;
     }
     last_pass_time_s_ = now_s;
     have_last_pass_ = true;

@@ -31,8 +31,9 @@ class ViewerSession {
   // renderer and source must outlive the session. initial_camera (valid) is where the view
   // starts and where reset_view returns; initial_view.mode must be visual or a mode the
   // source has.
-  ViewerSession(const render::Renderer& renderer, const ViewSource& source, const render::Camera& initial_camera,
-                ViewState initial_view = {}, int sample_cap = kDefaultSampleCap);
+  ViewerSession(const render::Renderer& renderer, const ViewSource& source,
+                const render::Camera& initial_camera, ViewState initial_view = {},
+                int sample_cap = kDefaultSampleCap);
 
   // A key's action at time now_s: view-state actions as viewer::apply does them,
   // reset_view back to the initial camera; screenshot and quit are the caller's (no effect).

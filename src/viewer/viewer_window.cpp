@@ -24,8 +24,9 @@ void remember_glfw_error(int /*code*/, const char* description) {
 }
 
 std::string no_display_message(const std::string& what) {
-  return what + ": urbanray view needs a window on an X display with OpenGL; set DISPLAY, or run it "
-                "under a virtual display: xvfb-run -a urbanray view scene.xml ... (GLFW: " +
+  return what +
+         ": urbanray view needs a window on an X display with OpenGL; set DISPLAY, or run it "
+         "under a virtual display: xvfb-run -a urbanray view scene.xml ... (GLFW: " +
          last_glfw_error() + ")";
 }
 
@@ -50,14 +51,17 @@ struct WindowState {
   bool screenshot_requested = false;
 };
 
-WindowState& state_of(GLFWwindow* window) { return *static_cast<WindowState*>(glfwGetWindowUserPointer(window)); }
+WindowState& state_of(GLFWwindow* window) {
+  return *static_cast<WindowState*>(glfwGetWindowUserPointer(window));
+}
 
 void on_key(GLFWwindow* window, int key, int /*scancode*/, int action, int /*mods*/) {
   if (action == GLFW_RELEASE) return;
   const std::optional<ViewAction> view_action = action_for_key(key);
   if (!view_action) return;
   // Holding an arrow key steps through time; every other key acts once per press.
-  const bool repeats = *view_action == ViewAction::previous_step || *view_action == ViewAction::next_step;
+  const bool repeats =
+      *view_action == ViewAction::previous_step || *view_action == ViewAction::next_step;
   if (action == GLFW_REPEAT && !repeats) return;
   WindowState& state = state_of(window);
   switch (*view_action) {
@@ -93,7 +97,8 @@ void on_scroll(GLFWwindow* window, double /*x_offset*/, double y_offset) {
 
 // Shows an image filling the framebuffer: OpenGL's rows run bottom-up, the image's top-down.
 void show(const materials::Image& image) {
-  std::vector<std::uint8_t> rows(static_cast<std::size_t>(image.width()) * static_cast<std::size_t>(image.height()) * 3);
+  std::vector<std::uint8_t> rows(static_cast<std::size_t>(image.width()) *
+                                 static_cast<std::size_t>(image.height()) * 3);
   std::size_t i = 0;
   for (int y = image.height() - 1; y >= 0; --y) {
     for (int x = 0; x < image.width(); ++x) {
@@ -113,11 +118,12 @@ void show(const materials::Image& image) {
   glDrawPixels(image.width(), image.height(), GL_RGB, GL_UNSIGNED_BYTE, rows.data());
 }
 
-void save_screenshot(const materials::Image& picture, const std::optional<std::filesystem::path>& given) {
+void save_screenshot(const materials::Image& picture,
+                     const std::optional<std::filesystem::path>& given) {
   const std::filesystem::path path = screenshot_path(given);
   picture.write_png(path);
-  std::cout << "screenshot: " << path.string() << " (" << picture.width() << "x" << picture.height() << ")"
-            << std::endl;
+  std::cout << "screenshot: " << path.string() << " (" << picture.width() << "x" << picture.height()
+            << ")" << std::endl;
 }
 
 }  // namespace

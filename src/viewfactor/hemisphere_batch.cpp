@@ -13,7 +13,7 @@
 namespace urbanray::viewfactor {
 namespace {
 
-constexpr int kPadding = 8;  // the widest kernel's lanes
+constexpr int kPadding = 8;    // the widest kernel's lanes
 constexpr int kRayFloats = 8;  // a Ray: origin, direction, t_min, t_max
 static_assert(sizeof(rt::Ray) == kRayFloats * sizeof(float), "a Ray is eight packed floats");
 constexpr unsigned long long kGolden = 0x9E3779B97F4A7C15ull;
@@ -71,9 +71,8 @@ static_assert(kZError >= kWError / 0.01 + 2 * 0x1.0p-53);  // sqrt(kMinimumW) = 
 // The sky patch, by tregenza_patch_of_ray's method and margins (tregenza_bin.cpp); these
 // copies need only be close (the margins dwarf any last-digit difference): the exact patch
 // is tregenza_patch_of's wherever the margins hold, and tregenza_patch_of_ray's elsewhere.
-constexpr double kBandEdgeSine[7] = {0.20791169081775934, 0.4067366430758002,
-                                     0.5877852522924731,  0.7431448254773942,
-                                     0.8660254037844386,  0.9510565162951535,
+constexpr double kBandEdgeSine[7] = {0.20791169081775934, 0.4067366430758002, 0.5877852522924731,
+                                     0.7431448254773942,  0.8660254037844386, 0.9510565162951535,
                                      0.9945218953682733};  // sin(12, 24, ..., 84 degrees)
 constexpr double kBandEdgeMargin = 2e-6;
 constexpr double kUnitTolerance = 1e-6;
@@ -96,9 +95,8 @@ alignas(64) constexpr double kUpperEdgeOfBand[8] = {
 alignas(64) constexpr double kPatchCountOfBand[8] = {30, 30, 24, 24, 18, 12, 6, 1};
 alignas(64) constexpr double kFirstPatchOfBand[8] = {0, 30, 60, 84, 108, 126, 138, 144};
 alignas(64) constexpr double kPatchesPerRadianOfBand[8] = {
-    30 / 6.283185307179586, 30 / 6.283185307179586, 24 / 6.283185307179586,
-    24 / 6.283185307179586, 18 / 6.283185307179586, 12 / 6.283185307179586,
-    6 / 6.283185307179586,  1 / 6.283185307179586};
+    30 / 6.283185307179586, 30 / 6.283185307179586, 24 / 6.283185307179586, 24 / 6.283185307179586,
+    18 / 6.283185307179586, 12 / 6.283185307179586, 6 / 6.283185307179586,  1 / 6.283185307179586};
 
 }  // namespace
 
@@ -149,8 +147,8 @@ inline void store_rays(const Vec3f& origin, __m128 x, __m128 y, __m128 z, float*
 // Four patch numbers (doubles holding integers below 145) as four bytes.
 inline void store_patches(__m256d patch, std::uint8_t* out) {
   const __m128i words = _mm256_cvttpd_epi32(patch);
-  const __m128i bytes = _mm_shuffle_epi8(words, _mm_setr_epi8(0, 4, 8, 12, -1, -1, -1, -1, -1,
-                                                              -1, -1, -1, -1, -1, -1, -1));
+  const __m128i bytes = _mm_shuffle_epi8(
+      words, _mm_setr_epi8(0, 4, 8, 12, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1));
   const int packed = _mm_cvtsi128_si32(bytes);
   __builtin_memcpy(out, &packed, sizeof packed);
 }
@@ -165,9 +163,7 @@ namespace avx512 {
 namespace {
 constexpr int kWidth = 8;
 // The masked form: _mm512_sqrt_pd starts from an undefined vector, which GCC 12 flags.
-inline __m512d vsqrt(__m512d x) {
-  return _mm512_mask_sqrt_pd(x, static_cast<__mmask8>(0xFF), x);
-}
+inline __m512d vsqrt(__m512d x) { return _mm512_mask_sqrt_pd(x, static_cast<__mmask8>(0xFF), x); }
 // x < 2^53 to double: exact (AVX-512 DQ's unsigned conversion rounds, and x fits).
 template <typename U>
 inline __m512d exact_double(U x) {
@@ -222,17 +218,14 @@ inline void store_patches(__m512d patch, std::uint8_t* out) {
 
 bool HemisphereBatch::runs_on_this_cpu(Kernel kernel) {
   switch (kernel) {
-    case Kernel::scalar:
-      return true;
+    case Kernel::scalar: return true;
 #if defined(URBANRAY_HEMISPHERE_VECTOR_KERNELS)
-    case Kernel::avx2:
-      return __builtin_cpu_supports("avx2");
+    case Kernel::avx2: return __builtin_cpu_supports("avx2");
     case Kernel::avx512:
       return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq");
 #else
     case Kernel::avx2:
-    case Kernel::avx512:
-      return false;
+    case Kernel::avx512: return false;
 #endif
   }
   return false;
@@ -273,12 +266,9 @@ HemisphereBatch::HemisphereBatch(int count, Kernel kernel)
 
 std::string_view HemisphereBatch::kernel_name() const {
   switch (kernel_) {
-    case Kernel::scalar:
-      return "scalar";
-    case Kernel::avx2:
-      return "avx2";
-    case Kernel::avx512:
-      return "avx512";
+    case Kernel::scalar: return "scalar";
+    case Kernel::avx2: return "avx2";
+    case Kernel::avx512: return "avx512";
   }
   return "scalar";
 }
@@ -288,13 +278,11 @@ int HemisphereBatch::fill(const RandomStream& stream, const Vec3& tangent, const
                           std::uint8_t* sky_patches) const {
   if (kernel_ == Kernel::scalar) {
     RandomStream rng = stream;
-    strata_.for_each_direction(rng, tangent, bitangent, normal,
-                               [&](int r, const Vec3& direction) {
-                                 const Vec3f ray_direction = to_float(direction);
-                                 rays[r] = rt::Ray{origin, ray_direction};
-                                 sky_patches[r] = static_cast<std::uint8_t>(
-                                     tregenza_patch_of_ray(to_double(ray_direction)));
-                               });
+    strata_.for_each_direction(rng, tangent, bitangent, normal, [&](int r, const Vec3& direction) {
+      const Vec3f ray_direction = to_float(direction);
+      rays[r] = rt::Ray{origin, ray_direction};
+      sky_patches[r] = static_cast<std::uint8_t>(tregenza_patch_of_ray(to_double(ray_direction)));
+    });
     return 0;
   }
 #if defined(URBANRAY_HEMISPHERE_VECTOR_KERNELS)

@@ -52,8 +52,7 @@ class HemisphereBatch {
   // Returns how many directions the vector kernel could not prove and recomputed with the
   // scalar code (0 for the scalar kernel).
   int fill(const RandomStream& stream, const Vec3& tangent, const Vec3& bitangent,
-           const Vec3& normal, const Vec3f& origin, rt::Ray* rays,
-           std::uint8_t* sky_patches) const;
+           const Vec3& normal, const Vec3f& origin, rt::Ray* rays, std::uint8_t* sky_patches) const;
 
  private:
   int count_;

@@ -132,14 +132,17 @@ int fill(const KernelPoint& p) {
     const F phi = quarter_pi * ratio;
     const F phi2 = phi * phi;
     const F sin_phi =
-        phi + phi * phi2 *
-                  (((((kSin[0] * phi2 + kSin[1]) * phi2 + kSin[2]) * phi2 + kSin[3]) * phi2 +
-                    kSin[4]) * phi2 + kSin[5]);
+        phi +
+        phi * phi2 *
+            (((((kSin[0] * phi2 + kSin[1]) * phi2 + kSin[2]) * phi2 + kSin[3]) * phi2 + kSin[4]) *
+                 phi2 +
+             kSin[5]);
     const F cos_phi =
         1.0 - 0.5 * phi2 +
         phi2 * phi2 *
-            (((((kCos[0] * phi2 + kCos[1]) * phi2 + kCos[2]) * phi2 + kCos[3]) * phi2 +
-              kCos[4]) * phi2 + kCos[5]);
+            (((((kCos[0] * phi2 + kCos[1]) * phi2 + kCos[2]) * phi2 + kCos[3]) * phi2 + kCos[4]) *
+                 phi2 +
+             kCos[5]);
     const F cos_theta = a_wedge ? cos_phi : sin_phi;
     const F sin_theta = a_wedge ? sin_phi : cos_phi;
     const F dx = centre ? F{} : radius * cos_theta;

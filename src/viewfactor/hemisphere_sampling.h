@@ -73,8 +73,8 @@ class HemisphereStrata {
         const double u1 = rng.uniform();
         const double u2 = rng.uniform();
         out(index, cosine_hemisphere_direction((static_cast<double>(column) + u1) * inv_side_,
-                                               (static_cast<double>(row) + u2) * inv_side_,
-                                               tangent, bitangent, normal));
+                                               (static_cast<double>(row) + u2) * inv_side_, tangent,
+                                               bitangent, normal));
       }
     }
     for (; index < count_; ++index) {

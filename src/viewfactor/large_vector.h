@@ -35,7 +35,8 @@ template <typename T>
 void reserve_large(std::vector<T>& v, std::size_t capacity) {
   if (capacity <= v.capacity()) return;
   const std::size_t bytes = capacity * sizeof(T);
-  const std::size_t padded = bytes >= kHugePageBytes ? capacity + kHugePageBytes / sizeof(T) + 1 : capacity;
+  const std::size_t padded =
+      bytes >= kHugePageBytes ? capacity + kHugePageBytes / sizeof(T) + 1 : capacity;
   std::vector<T> grown;
   grown.reserve(padded);
   advise_huge_pages(grown.data(), padded * sizeof(T));

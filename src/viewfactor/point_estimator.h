@@ -17,8 +17,8 @@
 namespace urbanray::viewfactor {
 
 struct PointSums {
-  double sum = 0.0;      // sum_k f_k
-  double sum_sq = 0.0;   // sum_k f_k^2
+  double sum = 0.0;     // sum_k f_k
+  double sum_sq = 0.0;  // sum_k f_k^2
 
   void add(double f) {
     sum += f;

@@ -9,10 +9,10 @@ namespace urbanray::viewfactor {
 
 struct PointOutcome {
   std::uint32_t element_id = 0;
-  int ray_count = 0;                    // M
-  int sky_rays = 0;                     // escaped the scene
-  int beyond_domain_rays = 0;           // missed everything below the horizon
-  std::vector<std::uint32_t> sky_bins;  // Tregenza patch of each escaping ray above the horizon
+  int ray_count = 0;                        // M
+  int sky_rays = 0;                         // escaped the scene
+  int beyond_domain_rays = 0;               // missed everything below the horizon
+  std::vector<std::uint32_t> sky_bins;      // Tregenza patch of each escaping ray above the horizon
   std::vector<std::uint32_t> hit_elements;  // element hit by each ray that hit a surface
 
   void clear(std::uint32_t element, int rays) {

@@ -64,8 +64,9 @@ std::vector<PointView> compute_point_views(const mesh::ElementTable& elements,
       }
     }
     view.sky_view_factor = static_cast<double>(sky_rays) * share;
-    view.sky_view_stderr = std::sqrt(
-        std::max(0.0, view.sky_view_factor * (1.0 - view.sky_view_factor)) / static_cast<double>(m));
+    view.sky_view_stderr =
+        std::sqrt(std::max(0.0, view.sky_view_factor * (1.0 - view.sky_view_factor)) /
+                  static_cast<double>(m));
     std::sort(hit_elements.begin(), hit_elements.end());
     for (std::size_t k = 0; k < hit_elements.size();) {
       std::size_t end = k;

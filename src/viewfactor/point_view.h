@@ -38,8 +38,7 @@ struct PointView {
 std::vector<PointView> compute_point_views(const mesh::ElementTable& elements,
                                            const rt::RayTracer& tracer,
                                            std::span<const OrientedPoint> points, int rays,
-                                           BelowHorizonMiss below_horizon_miss,
-                                           std::uint64_t seed);
+                                           BelowHorizonMiss below_horizon_miss, std::uint64_t seed);
 
 // A right-handed orthonormal frame (tangent, bitangent) about a unit normal (Duff et al. 2017,
 // "Building an Orthonormal Basis, Revisited", JCGT 6(1)).

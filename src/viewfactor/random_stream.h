@@ -45,6 +45,6 @@ class RandomStream {
 
 // Stream purposes, so the sample-point and ray streams never coincide.
 inline constexpr std::uint64_t kSamplePointStream = 0x5350;  // "SP"
-inline constexpr std::uint64_t kHemisphereStream = 0x4852;  // "HR"
+inline constexpr std::uint64_t kHemisphereStream = 0x4852;   // "HR"
 
 }  // namespace urbanray::viewfactor

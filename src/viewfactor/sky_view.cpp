@@ -7,7 +7,8 @@ namespace urbanray::viewfactor {
 std::vector<float> SkyView::dense_patch_weights(std::uint32_t element) const {
   std::vector<float> dense(kTregenzaPatchCount, 0.0f);
   const SkyPatchWeights weights = patch_weights(element);
-  for (std::size_t k = 0; k < weights.patch.size(); ++k) dense[weights.patch[k]] = weights.weight[k];
+  for (std::size_t k = 0; k < weights.patch.size(); ++k)
+    dense[weights.patch[k]] = weights.weight[k];
   return dense;
 }
 

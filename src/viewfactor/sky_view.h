@@ -22,7 +22,7 @@ struct SkyPatchWeights {
 };
 
 struct SkyView {
-  std::vector<double> sky_view_factor;       // per element
+  std::vector<double> sky_view_factor;  // per element
   std::vector<double> sky_view_stderr;
   std::vector<double> beyond_domain_fraction;  // rays lost sideways below the horizon
   std::vector<double> beyond_domain_stderr;

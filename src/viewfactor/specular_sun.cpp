@@ -68,8 +68,8 @@ std::uint64_t SpecularSunReflection::trace(const rt::RayTracer& tracer, Vec3 sun
     const SamplePoint& point = points[lit[k]];
     const mesh::Element& source = elements_.elements[point.element_id];
     const std::uint32_t target = elements_.element_at(hits[k].patch_id, hits[k].face_uv_m);
-    const double power_per_dni = specular_reflectance_[point.element_id] *
-                                 dot(point.normal, sun) * source.area_m2 /
+    const double power_per_dni = specular_reflectance_[point.element_id] * dot(point.normal, sun) *
+                                 source.area_m2 /
                                  static_cast<double>(samples_.points_per_element[point.element_id]);
     irradiance_per_dni[target] += power_per_dni / elements_.elements[target].area_m2;
   }

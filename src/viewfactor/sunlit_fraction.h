@@ -29,7 +29,6 @@ struct SunlitFractions {
 
 // sun_directions: unit vectors toward the sun (x east, y north, z up).
 SunlitFractions sunlit_fractions(const SamplePoints& samples, const mesh::ElementTable& elements,
-                                 const rt::RayTracer& tracer,
-                                 std::span<const Vec3> sun_directions);
+                                 const rt::RayTracer& tracer, std::span<const Vec3> sun_directions);
 
 }  // namespace urbanray::viewfactor

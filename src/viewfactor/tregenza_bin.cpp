@@ -78,8 +78,8 @@ const std::array<ZBucket, kZBuckets + 1> kZBucketTable = make_z_buckets();
 // arctan(t) for t in [0, 1] within 1e-5 (Abramowitz & Stegun 1964, 4.4.49).
 double arctan_unit(double t) {
   const double t2 = t * t;
-  return t * (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 +
-                                                                     t2 * 0.0208351))));
+  return t *
+         (0.9998660 + t2 * (-0.3302995 + t2 * (0.1801410 + t2 * (-0.0851330 + t2 * 0.0208351))));
 }
 
 }  // namespace
@@ -100,7 +100,8 @@ std::uint32_t tregenza_patch_of(const Vec3& direction) {
   if (azimuth_deg < 0.0) azimuth_deg += 360.0;
   const double width_deg = 360.0 / static_cast<double>(count);
   // Patch 0 spans [-width/2, width/2): shift by half a patch before dividing.
-  const auto k = static_cast<std::uint32_t>(std::floor((azimuth_deg + 0.5 * width_deg) / width_deg));
+  const auto k =
+      static_cast<std::uint32_t>(std::floor((azimuth_deg + 0.5 * width_deg) / width_deg));
   return first + k % count;
 }
 
@@ -133,8 +134,7 @@ std::uint32_t tregenza_patch_of_ray(const Vec3& direction) {
   // Position in patch widths, shifted by half a patch so that patch k spans [k, k + 1).
   // Bounded to [0, 64] (std::max sends NaN from a non-finite direction to 0), so that the
   // truncation below is defined; such directions take the exact path anyway.
-  const double position = std::min(
-      std::max(0.0, azimuth * kPatchesPerRadian[band] + 0.5), 64.0);
+  const double position = std::min(std::max(0.0, azimuth * kPatchesPerRadian[band] + 0.5), 64.0);
   const auto whole = static_cast<std::uint32_t>(position);  // position >= 0: the floor
   const double fraction = position - static_cast<double>(whole);
   const bool near_edge =

@@ -22,9 +22,9 @@ ViewFactorModel::ViewFactorModel(const mesh::ElementTable& elements, ViewFactorS
       settings_(settings),
       seed_(seed),
       specular_reflectance_(std::move(specular_reflectance)) {
-  UR_CHECK(specular_reflectance_.empty() ||
-               specular_reflectance_.size() == elements_.elements.size(),
-           "no specular reflectances, or one per element");
+  UR_CHECK(
+      specular_reflectance_.empty() || specular_reflectance_.size() == elements_.elements.size(),
+      "no specular reflectances, or one per element");
 }
 
 void ViewFactorModel::setup(simulation::Simulation& simulation) {

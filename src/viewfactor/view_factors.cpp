@@ -86,11 +86,11 @@ class BinSums {
 struct ChunkWork {
   std::vector<rt::Ray> rays;
   std::vector<rt::Hit> hits;
-  std::vector<std::uint8_t> sky_patches;  // per ray: its Tregenza patch, if it escapes
-  std::vector<std::uint32_t> hit_rays;  // the rays of one point that hit a surface
-  std::vector<std::uint64_t> hit_keys;  // (element hit << 32) | point, for one element
-  std::vector<std::uint64_t> sorted_keys;   // hit_keys in increasing order
-  std::vector<std::uint32_t> key_counts;    // counting sort's histogram
+  std::vector<std::uint8_t> sky_patches;     // per ray: its Tregenza patch, if it escapes
+  std::vector<std::uint32_t> hit_rays;       // the rays of one point that hit a surface
+  std::vector<std::uint64_t> hit_keys;       // (element hit << 32) | point, for one element
+  std::vector<std::uint64_t> sorted_keys;    // hit_keys in increasing order
+  std::vector<std::uint32_t> key_counts;     // counting sort's histogram
   std::vector<std::uint64_t> radix_scratch;  // radix sort's other buffer
   BinSums bins;
 
@@ -154,7 +154,8 @@ void sort_hit_keys(ChunkWork& work) {
     counts.assign(257, 0);
     for (const std::uint64_t key : from) ++counts[((((key >> 32) - low) >> shift) & 0xff) + 1];
     for (std::size_t i = 1; i < counts.size(); ++i) counts[i] += counts[i - 1];
-    for (const std::uint64_t key : from) sorted[counts[(((key >> 32) - low) >> shift) & 0xff]++] = key;
+    for (const std::uint64_t key : from)
+      sorted[counts[(((key >> 32) - low) >> shift) & 0xff]++] = key;
     from.swap(sorted);
   }
   from.swap(sorted);  // the last pass's output
@@ -339,11 +340,12 @@ class ChunkSampler {
   std::size_t points_per_call_;
   HemisphereBatch directions_;
   std::vector<Estimate> one_point_estimate_;  // [c]: of c rays of the M of a lone point
-  std::size_t last_patch_;  // the last valid index of first_element_of_patch
+  std::size_t last_patch_;                    // the last valid index of first_element_of_patch
 };
 
 // Compressed rows: the start of each next row, from the rows' lengths.
-void append_row_starts(std::vector<std::uint32_t>& row_start, const std::vector<std::uint32_t>& lengths) {
+void append_row_starts(std::vector<std::uint32_t>& row_start,
+                       const std::vector<std::uint32_t>& lengths) {
   std::uint32_t end = row_start.back();
   for (const std::uint32_t length : lengths) {
     end += length;

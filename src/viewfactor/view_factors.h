@@ -28,8 +28,8 @@ enum class BelowHorizonMiss : std::uint8_t {
 };
 
 struct ViewFactorSettings {
-  int sample_grid_n = 4;     // N x N sample points per patch
-  int rays_per_point = 64;   // M hemisphere rays per sample point (a square is stratified fully)
+  int sample_grid_n = 4;    // N x N sample points per patch
+  int rays_per_point = 64;  // M hemisphere rays per sample point (a square is stratified fully)
   std::size_t rays_per_batch = 65536;  // at most this many rays per ray-tracer call
   BelowHorizonMiss below_horizon_miss = BelowHorizonMiss::ground_beyond_domain;
 };

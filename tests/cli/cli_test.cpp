@@ -35,7 +35,8 @@ class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("urbanray_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("urbanray_cli_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     scene_ = dir_ / "scene.xml";
@@ -108,7 +109,8 @@ TEST_F(Cli, PatchesCsvHasHeaderAndOneRowPerPatch) {
 
 TEST_F(Cli, BadSceneExitsWithTwoNamesTheLocationAndWritesNothing) {
   const auto bad = dir_ / "bad.xml";
-  std::ofstream(bad) << "<scene version=\"1\" name=\"bad\">\n  <settings patch_sise_m=\"1\"/>\n</scene>\n";
+  std::ofstream(bad)
+      << "<scene version=\"1\" name=\"bad\">\n  <settings patch_sise_m=\"1\"/>\n</scene>\n";
   const auto csv_path = dir_ / "out.csv";
   const auto result = run_urbanray("patches " + bad.string() + " -o " + csv_path.string());
   EXPECT_EQ(result.exit_code, 2);
@@ -139,8 +141,8 @@ TEST_F(Cli, RunWithUnbuiltBackendListsTheBuiltOnesAndCreatesNoFolder) {
 
 TEST_F(Cli, ImportQuicWritesALoadableScene) {
   const auto imported = dir_ / "imported.xml";
-  const auto result = run_urbanray("import quic " URBANRAY_TEST_DATA_DIR "/scene/QU_buildings.inp -o " +
-                                   imported.string());
+  const auto result = run_urbanray(
+      "import quic " URBANRAY_TEST_DATA_DIR "/scene/QU_buildings.inp -o " + imported.string());
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const auto info = run_urbanray("info --json " + imported.string());
   ASSERT_EQ(info.exit_code, 0) << info.output;
@@ -148,8 +150,7 @@ TEST_F(Cli, ImportQuicWritesALoadableScene) {
 }
 
 TEST_F(Cli, BundledExampleRuns) {
-  const auto result =
-      run_urbanray("info --json " URBANRAY_EXAMPLES_DIR "/two-buildings/scene.xml");
+  const auto result = run_urbanray("info --json " URBANRAY_EXAMPLES_DIR "/two-buildings/scene.xml");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_EQ(nlohmann::json::parse(result.output).at("buildings").get<int>(), 2);
 }
@@ -177,7 +178,8 @@ TEST_F(Cli, SunReproducesTheSpaPaperExample) {
 }
 
 TEST_F(Cli, SunInPolarNightHasNoSunrise) {
-  const auto result = run_urbanray("sun --lat 69.65 --lon 18.96 --time 2021-12-21T12:00+01:00 --json");
+  const auto result =
+      run_urbanray("sun --lat 69.65 --lon 18.96 --time 2021-12-21T12:00+01:00 --json");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const auto json = nlohmann::json::parse(result.output);
   EXPECT_TRUE(json.at("sunrise").is_null());
@@ -188,11 +190,12 @@ TEST_F(Cli, SunInPolarNightHasNoSunrise) {
 
 TEST_F(Cli, WeatherWritesOneRowPerStep) {
   const auto scene = dir_ / "weather.xml";
-  std::ofstream(scene) << "<scene version=\"1\" name=\"w\">\n"
-                          "  <location latitude_deg=\"57.7\" longitude_deg=\"11.97\" utc_offset_h=\"1\"/>\n"
-                          "  <time start=\"2021-06-21T00:00\" end=\"2021-06-21T23:00\" step_min=\"60\"/>\n"
-                          "  <weather clear_sky=\"true\"/>\n"
-                          "</scene>\n";
+  std::ofstream(scene)
+      << "<scene version=\"1\" name=\"w\">\n"
+         "  <location latitude_deg=\"57.7\" longitude_deg=\"11.97\" utc_offset_h=\"1\"/>\n"
+         "  <time start=\"2021-06-21T00:00\" end=\"2021-06-21T23:00\" step_min=\"60\"/>\n"
+         "  <weather clear_sky=\"true\"/>\n"
+         "</scene>\n";
   const auto csv_path = dir_ / "forcing.csv";
   const auto result = run_urbanray("weather " + scene.string() + " --csv " + csv_path.string());
   ASSERT_EQ(result.exit_code, 0) << result.output;
@@ -216,8 +219,8 @@ TEST_F(Cli, WeatherWritesOneRowPerStep) {
 
 TEST_F(Cli, ViewfactorsWritesPatchAndPairTables) {
   const auto out = dir_ / "vf";
-  const auto result =
-      run_urbanray("viewfactors " + scene_.string() + " --out " + out.string() + " --rays-per-point 16");
+  const auto result = run_urbanray("viewfactors " + scene_.string() + " --out " + out.string() +
+                                   " --rays-per-point 16");
   ASSERT_EQ(result.exit_code, 0) << result.output;
   std::istringstream patches(read_file(out / "patches.csv"));
   std::string header;
@@ -229,7 +232,8 @@ TEST_F(Cli, ViewfactorsWritesPatchAndPairTables) {
   std::getline(pairs, header);
   EXPECT_EQ(header, "from_patch,to_patch,F,F_stderr");
   std::string row;
-  EXPECT_TRUE(static_cast<bool>(std::getline(pairs, row)));  // buildings see each other and the ground
+  EXPECT_TRUE(
+      static_cast<bool>(std::getline(pairs, row)));  // buildings see each other and the ground
 }
 
 }  // namespace

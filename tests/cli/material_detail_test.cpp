@@ -118,8 +118,9 @@ TEST_F(MaterialDetail, Fig315WindowsAreCoolerAndLightTheGroundInFrontOfThem) {
     material_on[std::stoi(on.element_table.text(r, "element"))] =
         on.element_table.text(r, "material");
   }
-  const auto glass_count = std::count_if(material_on.begin(), material_on.end(),
-                                         [](const auto& e) { return e.second == "ideal_reflector"; });
+  const auto glass_count = std::count_if(material_on.begin(), material_on.end(), [](const auto& e) {
+    return e.second == "ideal_reflector";
+  });
   EXPECT_GT(glass_count, 20);
   EXPECT_GT(on.element_table.rows.size(), off.element_table.rows.size());
 
@@ -178,10 +179,11 @@ TEST_F(MaterialDetail, DetailOffIsExactlyTheUniformMaterialModel) {
   const fs::path a = dir_ / "typed";
   const fs::path b = dir_ / "uniform";
   const std::string quick = " --sample-grid 2 --rays-per-point 16 --sensor-rays 64";
-  ASSERT_EQ(run_urbanray(kResources + " run " + kFig315 + " --out " + a.string() + quick).exit_code, 0);
-  ASSERT_EQ(
-      run_urbanray(kResources + " run " + kFig315Uniform + " --out " + b.string() + quick).exit_code,
-      0);
+  ASSERT_EQ(run_urbanray(kResources + " run " + kFig315 + " --out " + a.string() + quick).exit_code,
+            0);
+  ASSERT_EQ(run_urbanray(kResources + " run " + kFig315Uniform + " --out " + b.string() + quick)
+                .exit_code,
+            0);
   for (const char* file : {"elements.csv", "element_table.csv", "patches.csv"}) {
     EXPECT_EQ(read_file(a / file), read_file(b / file)) << file;
   }

@@ -52,7 +52,8 @@ class Run : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("urbanray_run_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("urbanray_run_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -182,9 +183,10 @@ TEST_F(Run, GothenburgCanyonWithTheGothenburgEpw) {
 
 TEST_F(Run, RefusesASceneWithoutTimeAndWritesNothing) {
   const auto scene = dir_ / "untimed.xml";
-  std::ofstream(scene) << "<scene version=\"1\" name=\"untimed\">\n"
-                          "  <ground material=\"asphalt\" x0_m=\"0\" y0_m=\"0\" x1_m=\"10\" y1_m=\"10\"/>\n"
-                          "</scene>\n";
+  std::ofstream(scene)
+      << "<scene version=\"1\" name=\"untimed\">\n"
+         "  <ground material=\"asphalt\" x0_m=\"0\" y0_m=\"0\" x1_m=\"10\" y1_m=\"10\"/>\n"
+         "</scene>\n";
   const auto out = dir_ / "results";
   const auto result = run_urbanray("run " + scene.string() + " --out " + out.string());
   EXPECT_EQ(result.exit_code, 2);

@@ -85,8 +85,7 @@ TEST(ConductionSolver, ClosesTheEnergyBudgetEveryStep) {
         default: solver.step_linearised(dt_s, 400.0 + 6000.0, 20.0); break;
       }
       const double change_J_m2 = solver.stored_energy_J_m2() - before_J_m2;
-      const double budget_J_m2 =
-          dt_s * (solver.conduction_flux_W_m2() - solver.inner_flux_W_m2());
+      const double budget_J_m2 = dt_s * (solver.conduction_flux_W_m2() - solver.inner_flux_W_m2());
       const double scale_J_m2 =
           dt_s * (std::abs(solver.conduction_flux_W_m2()) + std::abs(solver.inner_flux_W_m2()));
       EXPECT_NEAR(change_J_m2, budget_J_m2, 1e-9 * scale_J_m2) << n;
@@ -98,8 +97,7 @@ TEST(ConductionSolver, LinearisedConditionHoldsAtTheSurface) {
   // q_in = a - b T_s must hold with the reported surface temperature and flux.
   ConductionSolver solver(concrete_roof(), 285.0, InnerBoundary::indoor_air(293.0));
   solver.step_linearised(600.0, 6500.0, 21.0);
-  EXPECT_NEAR(solver.conduction_flux_W_m2(), 6500.0 - 21.0 * solver.surface_temperature_K(),
-              1e-9);
+  EXPECT_NEAR(solver.conduction_flux_W_m2(), 6500.0 - 21.0 * solver.surface_temperature_K(), 1e-9);
 }
 
 TEST(ConductionSolver, SteadyStateFluxIsTheSeriesResistanceFlux) {

@@ -58,7 +58,10 @@ scene::Scene one_building() {
   const auto& catalog = materials::MaterialCatalog::builtin();
   scene::Ground ground;
   ground.material = catalog.default_ground();
-  ground.x0_m = -10; ground.y0_m = -10; ground.x1_m = 20; ground.y1_m = 20;
+  ground.x0_m = -10;
+  ground.y0_m = -10;
+  ground.x1_m = 20;
+  ground.y1_m = 20;
   scene.ground = ground;
   scene::Building building;
   building.id = 1;
@@ -78,7 +81,8 @@ std::vector<std::vector<double>> last_day(int spin_up_days, double* max_residual
   const auto tracer = rt::make_ray_tracer(rt::default_backend(), mesh);
   std::vector<sky::ForcingStep> forcing;
   const auto period = days(2);
-  for (int d = 0; d < spin_up_days; ++d) forcing.insert(forcing.end(), period.begin(), period.begin() + 48);
+  for (int d = 0; d < spin_up_days; ++d)
+    forcing.insert(forcing.end(), period.begin(), period.begin() + 48);
   forcing.insert(forcing.end(), period.begin(), period.end());
   const std::size_t spin_up = static_cast<std::size_t>(spin_up_days) * 48;
   simulation::Simulation sim(mesh, elements.elements.size(), *tracer, forcing, 1800.0, spin_up);
@@ -125,8 +129,9 @@ TEST(EnergyBalanceModel, ClosesTheBalanceAndForgetsItsStartAfterSpinUp) {
   }
   EXPECT_LT(gap_one, gap_without);
   EXPECT_LT(gap_one, 1.0) << "K after one day of spin-up";
-  std::printf("largest last-day difference from 3 days of spin-up: %.3f K without, %.3f K with 1 day\n",
-              gap_without, gap_one);
+  std::printf(
+      "largest last-day difference from 3 days of spin-up: %.3f K without, %.3f K with 1 day\n",
+      gap_without, gap_one);
 }
 
 }  // namespace

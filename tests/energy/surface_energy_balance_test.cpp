@@ -18,8 +18,8 @@ using namespace urbanray::materials;  // constructions
 double bisect_insulated_K(const SurfaceForcing& f) {
   auto g = [&](double t) {
     return f.emissivity * kStefanBoltzmann_W_m2_K4 * std::pow(t, 4) +
-           f.convection_coefficient_W_m2K * (t - f.air_temperature_K) -
-           f.absorbed_shortwave_W_m2 - f.emissivity * f.incoming_longwave_W_m2;
+           f.convection_coefficient_W_m2K * (t - f.air_temperature_K) - f.absorbed_shortwave_W_m2 -
+           f.emissivity * f.incoming_longwave_W_m2;
   };
   double lo = 100.0, hi = 500.0;
   for (int i = 0; i < 200; ++i) {
@@ -68,14 +68,14 @@ TEST(SurfaceEnergyBalance, ConvergesAndTheFluxesAddUpOverTwoDays) {
     // own budget, to round-off).
     const double t4 = std::pow(b.surface_temperature_K, 4);
     EXPECT_NEAR(b.net_radiation_W_m2,
-                f.absorbed_shortwave_W_m2 + f.emissivity * (f.incoming_longwave_W_m2 -
-                                                            kStefanBoltzmann_W_m2_K4 * t4),
+                f.absorbed_shortwave_W_m2 +
+                    f.emissivity * (f.incoming_longwave_W_m2 - kStefanBoltzmann_W_m2_K4 * t4),
                 1e-9);
     EXPECT_NEAR(b.sensible_heat_W_m2,
                 f.convection_coefficient_W_m2K * (b.surface_temperature_K - f.air_temperature_K),
                 1e-9);
-    EXPECT_NEAR(b.net_radiation_W_m2 - b.sensible_heat_W_m2 - b.conduction_W_m2,
-                b.residual_W_m2, 1e-9);
+    EXPECT_NEAR(b.net_radiation_W_m2 - b.sensible_heat_W_m2 - b.conduction_W_m2, b.residual_W_m2,
+                1e-9);
     EXPECT_NEAR(b.conduction_W_m2, b.storage_W_m2 + b.inner_flux_W_m2,
                 1e-9 * (std::abs(b.conduction_W_m2) + std::abs(b.inner_flux_W_m2)) + 1e-12);
     EXPECT_DOUBLE_EQ(solver.surface_temperature_K(), b.surface_temperature_K);
@@ -102,7 +102,8 @@ TEST(SurfaceEnergyBalance, IteratingTheLinearisedStepGivesTheSameAnswer) {
   for (int k = 0; k < 30; ++k) {
     const double es = f.emissivity * kStefanBoltzmann_W_m2_K4;
     const double a = f.absorbed_shortwave_W_m2 + f.emissivity * f.incoming_longwave_W_m2 +
-                     3.0 * es * std::pow(t_K, 4) + f.convection_coefficient_W_m2K * f.air_temperature_K;
+                     3.0 * es * std::pow(t_K, 4) +
+                     f.convection_coefficient_W_m2K * f.air_temperature_K;
     const double bb = 4.0 * es * std::pow(t_K, 3) + f.convection_coefficient_W_m2K;
     ConductionSolver trial = start;
     trial.step_linearised(900.0, a, bb);

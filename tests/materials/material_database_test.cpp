@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "core/resource_path.h"
+#include "material_test_support.h"
 #include "materials/construction.h"
 #include "materials/material_catalog.h"
 #include "materials/material_properties.h"
-#include "material_test_support.h"
 
 namespace urbanray::materials {
 namespace {
@@ -45,10 +45,11 @@ const Material& shipped(std::string_view name) {
 
 TEST(MaterialDatabase, ShipsEveryNameTheIssueAndTheBuildingTypesUse) {
   for (const char* name :
-       {"asphalt", "black", "clay_tile", "concrete", "glass", "granite", "grass", "gravel",
-        "metal_roof", "red_brick", "soil", "tar_paper", "white", "wood", "white_pigment",
-        "light_concrete", "dark_concrete", "marble", "mud_brick", "clear_glass", "steel",
-        "window_frame", "ideal_reflector", "limestone", "slate"}) {
+       {"asphalt",        "black",         "clay_tile",       "concrete",   "glass",
+        "granite",        "grass",         "gravel",          "metal_roof", "red_brick",
+        "soil",           "tar_paper",     "white",           "wood",       "white_pigment",
+        "light_concrete", "dark_concrete", "marble",          "mud_brick",  "clear_glass",
+        "steel",          "window_frame",  "ideal_reflector", "limestone",  "slate"}) {
     EXPECT_TRUE(shipped().find(name).has_value()) << name;
   }
   EXPECT_EQ(shipped().size(), 25u);
@@ -135,8 +136,8 @@ std::vector<Layer> insulated_skin(Layer skin) {
   return {skin, {0.15, 0.040, 30.0, 1030.0}, {0.0125, 0.25, 900.0, 1000.0}};
 }
 std::vector<Layer> double_glazing() {
-  return {{0.006, 1.0, 2500.0, 750.0}, {0.012, 0.012 / 0.17, 1.2, 1006.0},
-          {0.006, 1.0, 2500.0, 750.0}};
+  return {
+      {0.006, 1.0, 2500.0, 750.0}, {0.012, 0.012 / 0.17, 1.2, 1006.0}, {0.006, 1.0, 2500.0, 750.0}};
 }
 std::vector<Layer> soil_1m() { return {{1.0, 1.5, 1500.0, 2000.0}}; }
 
@@ -149,7 +150,9 @@ std::vector<LegacyMaterial> legacy_table() {
       {"glass", 0.08, 0.90, double_glazing()},
       {"granite", 0.28, 0.90, {{0.3, 2.8, 2600.0, 1000.0}}},
       {"grass", 0.21, 0.93, soil_1m()},
-      {"gravel", 0.13, 0.92,
+      {"gravel",
+       0.13,
+       0.92,
        {{0.05, 2.0, 1950.0, 1045.0}, {0.005, 0.23, 1100.0, 1000.0}, {0.2, 2.0, 2400.0, 1000.0}}},
       {"metal_roof", 0.13, 0.20, insulated_skin({0.001, 50.0, 7800.0, 450.0})},
       {"red_brick", 0.30, 0.90, brick_wall().layers},
@@ -208,8 +211,7 @@ TEST(MaterialDatabase, StandardIsTheShippedFileByDefault) {
   // The old API's references are stable and agree with the database.
   const MaterialId glass = *standard.find("clear_glass");
   EXPECT_EQ(&material_properties(glass), &material_properties(glass));
-  EXPECT_EQ(material_properties(glass).diffuse_fraction,
-            standard.material(glass).diffuse_fraction);
+  EXPECT_EQ(material_properties(glass).diffuse_fraction, standard.material(glass).diffuse_fraction);
   EXPECT_EQ(material_properties(glass).source, standard.material(glass).source);
 }
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "materials/material_database.h"
 #include "material_test_support.h"
+#include "materials/material_database.h"
 
 namespace urbanray::materials {
 namespace {
@@ -19,8 +19,8 @@ std::string data(const std::string& name) { return kMaterialDataDir + "/" + name
 // Reading `file` alone fails at file:line:column with `message`.
 ::testing::AssertionResult fails(const std::string& file, int line, int column,
                                  const std::string& message) {
-  return throws_input_error([&] { MaterialDatabase::read({data(file)}); }, data(file), line,
-                            column, message);
+  return throws_input_error([&] { MaterialDatabase::read({data(file)}); }, data(file), line, column,
+                            message);
 }
 
 TEST(MaterialFileErrors, UnreadableAndMalformedFiles) {
@@ -113,7 +113,9 @@ TEST(MaterialFileErrors, DuplicateNamesInOneFileAndAcrossFiles) {
                         ":2:3); a name may be defined once on the resource path"));
   // adobe is in both files; the later file's definition is the duplicate.
   EXPECT_TRUE(throws_input_error(
-      [] { MaterialDatabase::read({data("valid_two.xml"), data("duplicate_of_valid_two.xml")}); },
+      [] {
+        MaterialDatabase::read({data("valid_two.xml"), data("duplicate_of_valid_two.xml")});
+      },
       data("duplicate_of_valid_two.xml"), 5, 3,
       "<material name=\"adobe\">: duplicate material name (first defined at " +
           data("valid_two.xml") + ":5:3); a name may be defined once on the resource path"));

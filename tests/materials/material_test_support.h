@@ -15,16 +15,16 @@ inline const std::string kMaterialDataDir = URBANRAY_TEST_DATA_DIR "/materials";
 // `action` must throw InputError whose location() is path:line:column and whose message()
 // is exactly `message` (and what() the two joined by ": ").
 inline ::testing::AssertionResult throws_input_error(const std::function<void()>& action,
-                                                     const std::string& path, int line,
-                                                     int column, const std::string& message) {
+                                                     const std::string& path, int line, int column,
+                                                     const std::string& message) {
   try {
     action();
   } catch (const InputError& error) {
     const FileLocation expected_where{path, line, column};
     const std::string expected = expected_where.to_string() + ": " + message;
     if (error.what() != expected) {
-      return ::testing::AssertionFailure() << "\n  expected: " << expected
-                                           << "\n  actual:   " << error.what();
+      return ::testing::AssertionFailure()
+             << "\n  expected: " << expected << "\n  actual:   " << error.what();
     }
     if (error.location().path != path || error.location().line != line ||
         error.location().column != column || error.message() != message) {

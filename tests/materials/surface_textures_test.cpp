@@ -20,7 +20,8 @@ class Roots : public ::testing::Test {
  protected:
   void SetUp() override {
     base_ = fs::temp_directory_path() /
-            ("urbanray_surface_textures_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+            ("urbanray_surface_textures_" +
+             std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(base_);
     fs::create_directories(base_ / "first");
     fs::create_directories(base_ / "second");
@@ -38,8 +39,8 @@ TEST_F(Roots, TheFirstRootWithAMaterialsTextureWins) {
   Image(4, 4, {10, 20, 30}).write_png(root("first") / "asphalt.png");
   Image(8, 8, {200, 200, 200}).write_png(root("second") / "asphalt.png");
   Image(2, 2, {0, 128, 0}).write_png(root("second") / "grass.png");
-  const SurfaceTextures textures =
-      SurfaceTextures::scan({root("first"), root("missing"), root("second")}, MaterialCatalog::builtin());
+  const SurfaceTextures textures = SurfaceTextures::scan(
+      {root("first"), root("missing"), root("second")}, MaterialCatalog::builtin());
   EXPECT_EQ(textures.size(), 2u);
   ASSERT_NE(textures.texture_of(id("asphalt")), nullptr);
   EXPECT_EQ(textures.texture_of(id("asphalt"))->width(), 4);

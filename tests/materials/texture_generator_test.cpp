@@ -253,8 +253,9 @@ class ShippedSurface : public ::testing::TestWithParam<std::string> {
  protected:
   const SurfaceTextureRecipe& recipe() const {
     const auto& recipes = shipped_surface_recipes();
-    const auto found = std::find_if(recipes.begin(), recipes.end(),
-                                    [&](const SurfaceTextureRecipe& r) { return r.material == GetParam(); });
+    const auto found =
+        std::find_if(recipes.begin(), recipes.end(),
+                     [&](const SurfaceTextureRecipe& r) { return r.material == GetParam(); });
     EXPECT_NE(found, recipes.end());
     return *found;
   }
@@ -262,7 +263,8 @@ class ShippedSurface : public ::testing::TestWithParam<std::string> {
 
 std::vector<std::string> surface_materials() {
   std::vector<std::string> names;
-  for (const SurfaceTextureRecipe& recipe : shipped_surface_recipes()) names.push_back(recipe.material);
+  for (const SurfaceTextureRecipe& recipe : shipped_surface_recipes())
+    names.push_back(recipe.material);
   return names;
 }
 
@@ -270,10 +272,12 @@ TEST_P(ShippedSurface, RegeneratingGivesTheCommittedPixels) {
   const TemporaryFolder folder("surface_" + GetParam());
   write_surface_texture(recipe(), folder.path());
   const std::string file = GetParam() + ".png";
-  const Image shipped = Image::read(std::filesystem::path(URBANRAY_SOURCE_RESOURCE_DIR) / "surface_textures" / file);
+  const Image shipped =
+      Image::read(std::filesystem::path(URBANRAY_SOURCE_RESOURCE_DIR) / "surface_textures" / file);
   EXPECT_EQ(shipped.width(), kSurfaceSizePixels);
   EXPECT_EQ(first_difference(shipped, Image::read(folder.path() / file)), "")
-      << "surface_textures/" << file << " differs from the generator's output; regenerate it (docs/textures.md)";
+      << "surface_textures/" << file
+      << " differs from the generator's output; regenerate it (docs/textures.md)";
 }
 
 TEST_P(ShippedSurface, SkinRepeatsEveryTile) {
@@ -297,8 +301,8 @@ TEST(TextureGenerator, ShipsASurfaceTextureForTheDefaultGroundAndRoof) {
   }
   // Exactly the files the generator writes, so a stale texture cannot linger.
   std::vector<std::string> files;
-  for (const auto& entry :
-       std::filesystem::directory_iterator(std::filesystem::path(URBANRAY_SOURCE_RESOURCE_DIR) / "surface_textures")) {
+  for (const auto& entry : std::filesystem::directory_iterator(
+           std::filesystem::path(URBANRAY_SOURCE_RESOURCE_DIR) / "surface_textures")) {
     if (entry.path().extension() == ".png") files.push_back(entry.path().stem().string());
   }
   std::sort(files.begin(), files.end());

@@ -87,8 +87,9 @@ TEST(DetailedElements, ElementAtFollowsTheLayout) {
     if (patch.kind != SurfaceKind::wall || table.element_count_of_patch(patch.id) < 2) continue;
     const materials::FaceLayout& layout = block.mesh.faces[patch.face_id].layout;
     for (int k = 0; k < 25; ++k) {
-      const Vec2 uv{patch.cell.min_m.x + (0.1 + 0.2 * (k % 5)) * (patch.cell.max_m.x - patch.cell.min_m.x),
-                    patch.cell.min_m.y + (0.1 + 0.2 * (k / 5)) * (patch.cell.max_m.y - patch.cell.min_m.y)};
+      const Vec2 uv{
+          patch.cell.min_m.x + (0.1 + 0.2 * (k % 5)) * (patch.cell.max_m.x - patch.cell.min_m.x),
+          patch.cell.min_m.y + (0.1 + 0.2 * (k / 5)) * (patch.cell.max_m.y - patch.cell.min_m.y)};
       const std::uint32_t e = table.element_at(patch.id, uv);
       EXPECT_EQ(table.elements[e].patch_id, patch.id);
       EXPECT_EQ(table.elements[e].material, layout.at(uv).material);
@@ -97,8 +98,9 @@ TEST(DetailedElements, ElementAtFollowsTheLayout) {
 }
 
 TEST(DetailedElements, WithoutBuildingTypesItIsOneElementPerPatch) {
-  const scene::Scene scene = testing::make_scene(
-      1.0, {testing::box_building(1, {0.0, 0.0}, 12.0, 12.0, 4.4)}, {}, testing::ground(-5, -5, 17, 17));
+  const scene::Scene scene =
+      testing::make_scene(1.0, {testing::box_building(1, {0.0, 0.0}, 12.0, 12.0, 4.4)}, {},
+                          testing::ground(-5, -5, 17, 17));
   const Mesh mesh = build_mesh(scene);
   const ElementTable detailed = detailed_elements(mesh);
   const ElementTable uniform = one_element_per_patch(mesh);

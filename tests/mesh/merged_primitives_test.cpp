@@ -30,7 +30,8 @@ double quad_area_m2(const std::vector<Vec3f>& vertices, const std::array<std::ui
 std::vector<double> face_areas(const Mesh& mesh) {
   std::vector<double> area(mesh.faces.size(), 0.0);
   for (std::size_t i = 0; i < mesh.primitives.size(); ++i) {
-    area[mesh.patches[mesh.primitive_patch[i]].face_id] += quad_area_m2(mesh.vertices, mesh.primitives[i]);
+    area[mesh.patches[mesh.primitive_patch[i]].face_id] +=
+        quad_area_m2(mesh.vertices, mesh.primitives[i]);
   }
   return area;
 }
@@ -50,7 +51,8 @@ void expect_every_patch_once(const Mesh& mesh, const MergedPrimitives& merged) {
     const CellRectangle& rectangle = merged.rectangles[r];
     for (std::uint32_t row = 0; row < rectangle.rows; ++row) {
       for (std::uint32_t column = 0; column < rectangle.columns; ++column) {
-        const std::uint32_t patch_id = merged.first_patch_of_row[rectangle.first_row + row] + column;
+        const std::uint32_t patch_id =
+            merged.first_patch_of_row[rectangle.first_row + row] + column;
         ASSERT_LT(patch_id, mesh.patches.size());
         const Patch& patch = mesh.patches[patch_id];
         ++seen[patch_id];
@@ -105,9 +107,10 @@ TEST(MergedPrimitives, ABoxsWallsAndRoofAreOneQuadEach) {
 }
 
 TEST(MergedPrimitives, TheGroundAroundARotatedBuildingKeepsItsClippedCells) {
-  const Mesh mesh = build_mesh(make_scene(1.5, {box_building(1, {0.2, 0.1}, 7, 5, 6, 25.0)},
-                                          {testing::surface("tilted", {{0, 0, 0}, {4, 0, 0}, {4, 3, 3}, {0, 3, 3}})},
-                                          testing::ground(-5, -5, 12, 12)));
+  const Mesh mesh = build_mesh(
+      make_scene(1.5, {box_building(1, {0.2, 0.1}, 7, 5, 6, 25.0)},
+                 {testing::surface("tilted", {{0, 0, 0}, {4, 0, 0}, {4, 3, 3}, {0, 3, 3}})},
+                 testing::ground(-5, -5, 12, 12)));
   const MergedPrimitives merged = merge_primitives(mesh);
   EXPECT_LT(merged.primitives.size(), mesh.primitives.size() / 2);
   expect_same_surfaces(mesh, merged);
@@ -128,7 +131,8 @@ TEST(MergedPrimitives, PointsJustOutsideARectangleTakeItsNearestCell) {
   const MergedPrimitives merged = merge_primitives(mesh);
   const CellRectangle& wall = merged.rectangles[0];
   const std::uint32_t first = merged.first_patch_of_row[wall.first_row];
-  const std::uint32_t last = merged.first_patch_of_row[wall.first_row + wall.rows - 1] + wall.columns - 1;
+  const std::uint32_t last =
+      merged.first_patch_of_row[wall.first_row + wall.rows - 1] + wall.columns - 1;
   EXPECT_EQ(merged.patch_at(0, {-1e-9, -1e-9}), first);
   EXPECT_EQ(merged.patch_at(0, {1e9, 1e9}), last);
   EXPECT_EQ(merged.patch_at(0, {std::nan(""), 0.5}), first);

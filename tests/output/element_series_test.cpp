@@ -66,12 +66,12 @@ TEST(ElementSeries, OneRowPerElementAndStepExact) {
   const std::vector<double> s1 = {1.0, 0.0, 0.25};
   const std::vector<double> t2 = {-0.0, 1e-7, 123456789.125};
   const std::vector<double> s2 = {0.1, 0.2, 0.3};
-  writer.append_step("2003-07-30T01:30:00+01:00",
-                     std::vector<ElementFieldView>{{"surface_temperature", "K", t1},
-                                                   {"sunlit_fraction", "", s1}});
-  writer.append_step("2003-07-30T02:30:00+01:00",
-                     std::vector<ElementFieldView>{{"surface_temperature", "K", t2},
-                                                   {"sunlit_fraction", "", s2}});
+  writer.append_step(
+      "2003-07-30T01:30:00+01:00",
+      std::vector<ElementFieldView>{{"surface_temperature", "K", t1}, {"sunlit_fraction", "", s1}});
+  writer.append_step(
+      "2003-07-30T02:30:00+01:00",
+      std::vector<ElementFieldView>{{"surface_temperature", "K", t2}, {"sunlit_fraction", "", s2}});
   EXPECT_EQ(writer.step_count(), 2u);
   EXPECT_EQ(writer.text(),
             "time,element,patch,surface_kind,surface_temperature_K,sunlit_fraction\n"
@@ -168,7 +168,7 @@ TEST(ElementSeries, ReaderErrorsNameFileLineColumn) {
                      "e.csv:2:7: surface_kind: unknown \"Wall\"; known: wall, roof, ground, free");
   expect_input_error(
       [&] { parse_element_series(header + "T,0,0,wall,1\nT,1,0,roof,nan\n", "e.csv"); },
-                     "e.csv:3:12: x_K: expected a finite number, got \"nan\"");
+      "e.csv:3:12: x_K: expected a finite number, got \"nan\"");
   expect_input_error([] { read_element_series("/nonexistent/urbanray/elements.csv"); },
                      "/nonexistent/urbanray/elements.csv: cannot open the element series file");
 }

@@ -7,8 +7,11 @@ namespace urbanray::output::testing {
 mesh::Mesh two_patch_mesh() {
   const auto& catalog = materials::MaterialCatalog::builtin();
   mesh::Mesh mesh;
-  mesh.vertices = {{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 1.0f},
-                   {0.0f, 0.0f, 1.0f}, {1.5f, 0.25f, 0.1f}};
+  mesh.vertices = {{0.0f, 0.0f, 0.0f},
+                   {1.0f, 0.0f, 0.0f},
+                   {1.0f, 0.0f, 1.0f},
+                   {0.0f, 0.0f, 1.0f},
+                   {1.5f, 0.25f, 0.1f}};
   mesh.primitives = {{0, 1, 2, 3}, {1, 4, 2, 2}};
   mesh.primitive_patch = {0, 1};
 

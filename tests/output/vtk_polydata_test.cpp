@@ -121,16 +121,15 @@ TEST(VtkPolyData, NoFieldsStillHasThePatchArrays) {
 TEST(VtkPolyData, TwoBuildingSceneCountsOffsetsAndValues) {
   // A box and a rotated box on a ground: the ground around the rotated footprint has
   // triangles, so both polygon sizes occur.
-  const scene::Scene scene = mesh::testing::make_scene(
-      2.0,
-      {mesh::testing::box_building(1, {0.0, 0.0}, 10.0, 6.0, 9.0),
-       mesh::testing::box_building(2, {18.0, 2.0}, 8.0, 5.0, 12.0, 30.0)},
-      {}, mesh::testing::ground(-10.0, -10.0, 40.0, 30.0));
+  const scene::Scene scene =
+      mesh::testing::make_scene(2.0,
+                                {mesh::testing::box_building(1, {0.0, 0.0}, 10.0, 6.0, 9.0),
+                                 mesh::testing::box_building(2, {18.0, 2.0}, 8.0, 5.0, 12.0, 30.0)},
+                                {}, mesh::testing::ground(-10.0, -10.0, 40.0, 30.0));
   const mesh::Mesh mesh = mesh::build_mesh(scene);
   const mesh::ElementTable elements = mesh::one_element_per_patch(mesh);
-  const auto triangles = static_cast<std::size_t>(
-      std::count_if(mesh.primitives.begin(), mesh.primitives.end(),
-                    [](const auto& q) { return q[2] == q[3]; }));
+  const auto triangles = static_cast<std::size_t>(std::count_if(
+      mesh.primitives.begin(), mesh.primitives.end(), [](const auto& q) { return q[2] == q[3]; }));
   ASSERT_GT(triangles, 0u);
   ASSERT_LT(triangles, mesh.primitives.size());
 

@@ -31,7 +31,8 @@ TEST(LongwaveEquilibrium, IsothermalCanyonReceivesBlackBodyEverywhere) {
   LongwaveSolver solver(surfaces, vf.sky, vf.factors, {1e-9, 10000});
   const std::vector<double> temperature(surfaces.size(), t_K);
   std::vector<double> incoming(surfaces.size(), 0.0), outgoing(surfaces.size(), 0.0);
-  const ExchangeResult result = solver.solve({black_W_m2, black_W_m2}, temperature, incoming, outgoing);
+  const ExchangeResult result =
+      solver.solve({black_W_m2, black_W_m2}, temperature, incoming, outgoing);
   ASSERT_TRUE(result.converged);
   for (std::size_t e = 0; e < surfaces.size(); ++e) {
     ASSERT_NEAR(incoming[e], black_W_m2, 1e-6 * black_W_m2) << e;
@@ -41,9 +42,9 @@ TEST(LongwaveEquilibrium, IsothermalCanyonReceivesBlackBodyEverywhere) {
   // A sensor plane in the canyon sees the same.
   const std::vector<viewfactor::OrientedPoint> planes{{{15.0, 5.0, 1.5}, {0, 0, 1}},
                                                       {{15.0, 5.0, 1.5}, {0, 1, 0}}};
-  const auto views = viewfactor::compute_point_views(
-      prepared.elements, *prepared.tracer, planes, 512,
-      viewfactor::BelowHorizonMiss::ground_beyond_domain, 3);
+  const auto views =
+      viewfactor::compute_point_views(prepared.elements, *prepared.tracer, planes, 512,
+                                      viewfactor::BelowHorizonMiss::ground_beyond_domain, 3);
   for (const auto& view : views) {
     double received = (view.sky_view_factor + view.beyond_domain_fraction) * black_W_m2;
     for (std::size_t k = 0; k < view.to_element.size(); ++k) {

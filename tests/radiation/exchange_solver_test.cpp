@@ -38,12 +38,11 @@ TEST(ExchangeSolver, InfiniteParallelPlatesExchangeTheClosedFormFlux) {
                                     eps2 * black_body_exitance_W_m2(t2_K)};
   const std::vector<double> reflectance{1.0 - eps1, 1.0 - eps2};
   std::vector<double> incoming{0.0, 0.0}, outgoing{0.0, 0.0};
-  const ExchangeResult result = solve_exchange(factors, external, emitted, reflectance, incoming,
-                                               outgoing, {1e-9, 10000});
+  const ExchangeResult result =
+      solve_exchange(factors, external, emitted, reflectance, incoming, outgoing, {1e-9, 10000});
   ASSERT_TRUE(result.converged);
-  const double expected_W_m2 =
-      (black_body_exitance_W_m2(t1_K) - black_body_exitance_W_m2(t2_K)) /
-      (1.0 / eps1 + 1.0 / eps2 - 1.0);
+  const double expected_W_m2 = (black_body_exitance_W_m2(t1_K) - black_body_exitance_W_m2(t2_K)) /
+                               (1.0 / eps1 + 1.0 / eps2 - 1.0);
   EXPECT_NEAR(outgoing[0] - incoming[0], expected_W_m2, 1e-6);
   EXPECT_NEAR(incoming[1] - outgoing[1], expected_W_m2, 1e-6);
 }
@@ -60,8 +59,8 @@ TEST(ExchangeSolver, StreetCanyonMatchesTheDirectSolution) {
   const std::vector<double> albedo{0.12, 0.3, 0.4};
   const std::vector<double> none(3, 0.0);
   std::vector<double> incoming = external, outgoing(3, 0.0);
-  ASSERT_TRUE(solve_exchange(factors, external, none, albedo, incoming, outgoing, {1e-10, 1000})
-                  .converged);
+  ASSERT_TRUE(
+      solve_exchange(factors, external, none, albedo, incoming, outgoing, {1e-10, 1000}).converged);
 
   // (I - F R) H = H0 by Cramer's rule.
   std::array<std::array<double, 3>, 3> a{};

@@ -100,7 +100,8 @@ std::unique_ptr<OpenGroundRun> run_open_ground(DiffuseSkyModel sky_model) {
 double cos_zenith() { return std::cos(kZenith_deg * std::numbers::pi / 180.0); }
 double ghi() { return kDni_W_m2 * cos_zenith() + kDhi_W_m2; }
 double asphalt_albedo() {
-  return materials::material_properties(*materials::MaterialCatalog::builtin().find("asphalt")).albedo;
+  return materials::material_properties(*materials::MaterialCatalog::builtin().find("asphalt"))
+      .albedo;
 }
 
 TEST(OpenGround, ElementsReceiveTheGlobalIrradiance) {
@@ -146,12 +147,13 @@ TEST(OpenGround, SixDirectionalSensorSeesSkySunAndGround) {
   ASSERT_EQ(run->sensors->readings().size(), 2u);
   const SensorReading& station = run->sensors->readings()[0];
   const double reflected_W_m2 = asphalt_albedo() * ghi();
-  const double tolerance_W_m2 = 1e-3;  // float bin weights of the ground elements
-  EXPECT_NEAR(station.shortwave_W_m2[0], ghi(), 1e-9);                 // down: from above
+  const double tolerance_W_m2 = 1e-3;                   // float bin weights of the ground elements
+  EXPECT_NEAR(station.shortwave_W_m2[0], ghi(), 1e-9);  // down: from above
   EXPECT_NEAR(station.shortwave_W_m2[1], reflected_W_m2, tolerance_W_m2);  // up: from below
   EXPECT_NEAR(station.longwave_W_m2[0], kSkyLongwave_W_m2, 1e-9);
-  const double eps = materials::material_properties(
-                         *materials::MaterialCatalog::builtin().find("asphalt")).emissivity;
+  const double eps =
+      materials::material_properties(*materials::MaterialCatalog::builtin().find("asphalt"))
+          .emissivity;
   const double ground_exitance_W_m2 =
       eps * black_body_exitance_W_m2(kSurface_K) + (1.0 - eps) * kSkyLongwave_W_m2;
   EXPECT_NEAR(station.longwave_W_m2[1], ground_exitance_W_m2, tolerance_W_m2);

@@ -53,7 +53,8 @@ TEST(TregenzaSkyQuadrature, DarkAndIsotropicSkies) {
 TEST(DiffuseSkyIrradiance, SparseWeightsGiveTheDenseSumExactly) {
   const auto patches = sky::tregenza_patches();
   const TregenzaSkyQuadrature quadrature(patches);
-  const std::vector<double> radiance = quadrature.perez(sky::PerezSkyInput{120.0, 700.0, 40.0, 180.0, 212});
+  const std::vector<double> radiance =
+      quadrature.perez(sky::PerezSkyInput{120.0, 700.0, 40.0, 180.0, 212});
   std::vector<float> dense(viewfactor::kTregenzaPatchCount, 0.0f);
   std::vector<std::uint8_t> ids;
   std::vector<float> weights;
@@ -63,11 +64,12 @@ TEST(DiffuseSkyIrradiance, SparseWeightsGiveTheDenseSumExactly) {
     weights.push_back(dense[k]);
   }
   const double sky_view_factor = 0.45;  // more than the bins: misses counted as sky
-  const double from_dense = diffuse_sky_irradiance_W_m2(std::span<const float>(dense), sky_view_factor,
-                                                        std::span<const double>(radiance), 120.0);
-  const double from_sparse = diffuse_sky_irradiance_W_m2(
-      viewfactor::SkyPatchWeights{std::span<const std::uint8_t>(ids), std::span<const float>(weights)},
-      sky_view_factor, std::span<const double>(radiance), 120.0);
+  const double from_dense = diffuse_sky_irradiance_W_m2(
+      std::span<const float>(dense), sky_view_factor, std::span<const double>(radiance), 120.0);
+  const double from_sparse =
+      diffuse_sky_irradiance_W_m2(viewfactor::SkyPatchWeights{std::span<const std::uint8_t>(ids),
+                                                              std::span<const float>(weights)},
+                                  sky_view_factor, std::span<const double>(radiance), 120.0);
   EXPECT_GT(from_dense, 0.0);
   EXPECT_EQ(from_sparse, from_dense);
 }

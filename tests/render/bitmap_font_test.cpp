@@ -14,7 +14,8 @@ namespace {
 std::vector<bool> bitmap_of(char c) {
   std::vector<bool> bits;
   for (int row = 0; row < kGlyphHeight; ++row) {
-    for (int column = 0; column < kGlyphWidth; ++column) bits.push_back(glyph_pixel(c, column, row));
+    for (int column = 0; column < kGlyphWidth; ++column)
+      bits.push_back(glyph_pixel(c, column, row));
   }
   return bits;
 }
@@ -23,8 +24,10 @@ TEST(BitmapFont, EveryPrintableCharacterHasItsOwnGlyph) {
   std::set<std::vector<bool>> seen;
   for (int code = 33; code <= 126; ++code) {
     const auto bits = bitmap_of(static_cast<char>(code));
-    EXPECT_NE(std::count(bits.begin(), bits.end(), true), 0) << "'" << static_cast<char>(code) << "'";
-    EXPECT_TRUE(seen.insert(bits).second) << "'" << static_cast<char>(code) << "' looks like another glyph";
+    EXPECT_NE(std::count(bits.begin(), bits.end(), true), 0)
+        << "'" << static_cast<char>(code) << "'";
+    EXPECT_TRUE(seen.insert(bits).second)
+        << "'" << static_cast<char>(code) << "' looks like another glyph";
   }
   const auto space = bitmap_of(' ');
   EXPECT_EQ(std::count(space.begin(), space.end(), true), 0);

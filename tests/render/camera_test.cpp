@@ -58,8 +58,7 @@ TEST(Camera, EdgesAndCornersAreAtTheFieldOfView) {
   EXPECT_LT(left.x, 0.0);
   // The top-left corner: the diagonal half-angle, to the west and up.
   const Vec3 corner = to_double(frame.ray(0, 0, {0.0, 0.0}).direction);
-  EXPECT_NEAR(angle_between(corner, forward),
-              std::atan(std::hypot(half_width, half_height)), 1e-6);
+  EXPECT_NEAR(angle_between(corner, forward), std::atan(std::hypot(half_width, half_height)), 1e-6);
   EXPECT_NEAR(corner.x / corner.y, -half_width, 1e-6);
   EXPECT_NEAR(corner.z / corner.y, half_height, 1e-6);
   // The bottom-right corner mirrors it.
@@ -80,7 +79,8 @@ TEST(Camera, TheUpVectorRollsTheImage) {
 
 TEST(Camera, ProjectionInvertsTheRays) {
   const CameraFrame frame(north_camera());
-  for (const auto& [x, y] : {std::pair{0, 0}, std::pair{17, 40}, std::pair{63, 47}, std::pair{32, 5}}) {
+  for (const auto& [x, y] :
+       {std::pair{0, 0}, std::pair{17, 40}, std::pair{63, 47}, std::pair{32, 5}}) {
     const rt::Ray ray = frame.ray(x, y, {0.25, 0.75});
     const Vec3 point = to_double(ray.origin) + to_double(ray.direction) * 37.0;
     const auto pixel = frame.project(point);
@@ -99,13 +99,21 @@ TEST(Camera, InvalidCamerasSayWhy) {
   };
   EXPECT_FALSE(north_camera().problem().has_value());
   EXPECT_EQ(problem_of([](Camera& c) { c.look_at = c.eye; }), "eye and look_at are the same point");
-  EXPECT_EQ(problem_of([](Camera& c) { c.up = {0.0, -2.0, 0.0}; }),
+  EXPECT_EQ(problem_of([](Camera& c) {
+              c.up = {0.0, -2.0, 0.0};
+            }),
             "up is parallel to the view direction (eye to look_at)");
-  EXPECT_EQ(problem_of([](Camera& c) { c.up = {0.0, 0.0, 0.0}; }), "up must not be the zero vector");
+  EXPECT_EQ(problem_of([](Camera& c) {
+              c.up = {0.0, 0.0, 0.0};
+            }),
+            "up must not be the zero vector");
   EXPECT_EQ(problem_of([](Camera& c) { c.fov_deg = 0.0; }), "fov_deg must be in (0, 180), got 0");
-  EXPECT_EQ(problem_of([](Camera& c) { c.fov_deg = 180.0; }), "fov_deg must be in (0, 180), got 180");
-  EXPECT_EQ(problem_of([](Camera& c) { c.width = 0; }), "image size must be at least 1x1 pixels, got 0x48");
-  EXPECT_EQ(problem_of([](Camera& c) { c.eye.x = std::nan(""); }), "camera values must be finite numbers");
+  EXPECT_EQ(problem_of([](Camera& c) { c.fov_deg = 180.0; }),
+            "fov_deg must be in (0, 180), got 180");
+  EXPECT_EQ(problem_of([](Camera& c) { c.width = 0; }),
+            "image size must be at least 1x1 pixels, got 0x48");
+  EXPECT_EQ(problem_of([](Camera& c) { c.eye.x = std::nan(""); }),
+            "camera values must be finite numbers");
   Camera bad = north_camera();
   bad.height = -3;
   try {

@@ -100,9 +100,11 @@ TEST(FieldRender, AccumulatingFramesIsTheMeanOfTheirSamples) {
 
   FieldSettings no_range = settings;
   no_range.range.reset();
-  EXPECT_THROW(renderer.accumulate_field(camera, values, elements, no_range, film), std::invalid_argument);
+  EXPECT_THROW(renderer.accumulate_field(camera, values, elements, no_range, film),
+               std::invalid_argument);
   ImageFilm wrong_size(camera.width + 1, camera.height);
-  EXPECT_THROW(renderer.accumulate_field(camera, values, elements, settings, wrong_size), std::invalid_argument);
+  EXPECT_THROW(renderer.accumulate_field(camera, values, elements, settings, wrong_size),
+               std::invalid_argument);
 }
 
 TEST(FieldRender, WithoutMaterialDetailTheWindowHasItsPatchsValue) {
@@ -161,8 +163,8 @@ TEST(FieldRender, ViewShadingDarkensObliqueSurfacesOnly) {
   // colour, clearly darker.
   const auto [gx, gy] = pixel_of(camera, {5.0, -6.0, 0.0});
   const double cos_view = 4.5 / std::hypot(14.0, 4.5);
-  const LinearRgb expected = colour_map_linear(ColourMap::viridis, 1.0) *
-                             static_cast<float>(0.5 + 0.5 * cos_view);
+  const LinearRgb expected =
+      colour_map_linear(ColourMap::viridis, 1.0) * static_cast<float>(0.5 + 0.5 * cos_view);
   EXPECT_NEAR(image.at(gx, gy).g, srgb8_from_linear(expected.g), 2);
   EXPECT_LT(image.at(gx, gy).g, last.g - 30);
 }
@@ -227,8 +229,9 @@ TEST(FieldRender, InvalidArgumentsThrow) {
     renderer.render_field(camera, short_field, elements, settings);
     FAIL() << "a field of the wrong size must throw";
   } catch (const std::invalid_argument& error) {
-    EXPECT_EQ(std::string(error.what()),
-              "the field has 3 values for " + std::to_string(elements.elements.size()) + " elements");
+    EXPECT_EQ(
+        std::string(error.what()),
+        "the field has 3 values for " + std::to_string(elements.elements.size()) + " elements");
   }
   settings.range = ValueRange{2.0, 2.0};
   EXPECT_THROW(renderer.render_field(camera, values, elements, settings), std::invalid_argument);

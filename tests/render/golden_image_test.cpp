@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <iostream>
 #include <filesystem>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -21,8 +21,8 @@
 namespace urbanray::render {
 namespace {
 
-constexpr int kTolerance = 2;               // levels per channel
-constexpr double kRequiredShare = 0.995;    // of the pixels within the tolerance
+constexpr int kTolerance = 2;             // levels per channel
+constexpr double kRequiredShare = 0.995;  // of the pixels within the tolerance
 
 std::filesystem::path golden_path(const std::string& name) {
   return std::filesystem::path(URBANRAY_TEST_DATA_DIR) / "render" / (name + ".png");
@@ -81,14 +81,16 @@ TEST(GoldenImage, FalseColourWithColourBar) {
   const auto glass = testing::test_building_type().window_material;
   std::vector<double> values;
   for (const mesh::Element& element : elements.elements) {
-    values.push_back(element.material == glass ? 9.0 : box->mesh.patches[element.patch_id].centroid_m.z);
+    values.push_back(element.material == glass ? 9.0
+                                               : box->mesh.patches[element.patch_id].centroid_m.z);
   }
   FieldSettings settings;
   settings.label = "z";
   settings.unit = "m";
   settings.samples_per_pixel = 4;
   settings.seed = 1;
-  compare_with_golden(renderer.render_field(golden_camera(), values, elements, settings), "box_field");
+  compare_with_golden(renderer.render_field(golden_camera(), values, elements, settings),
+                      "box_field");
 }
 
 }  // namespace

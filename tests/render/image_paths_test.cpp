@@ -31,7 +31,8 @@ TEST(ImagePaths, RenderVisualIsTheFilmsPictureExactly) {
       settings.seed = 11;
       ImageFilm film(camera.width, camera.height);
       renderer.accumulate_visual(camera, settings, film);
-      EXPECT_EQ(renderer.render_visual(camera, settings), film.to_srgb8()) << spp << " spp, sun z " << sun.z;
+      EXPECT_EQ(renderer.render_visual(camera, settings), film.to_srgb8())
+          << spp << " spp, sun z " << sun.z;
     }
   }
 }

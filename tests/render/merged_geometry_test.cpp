@@ -41,8 +41,10 @@ TEST(MergedGeometry, VisualPicturesAreTheMeshPrimitivesPictures) {
   settings.sun_direction = sky::direction_from_angles(50.0, 210.0);
   settings.samples_per_pixel = 2;
   settings.seed = 3;
-  const materials::Image mesh_image = Renderer(box->mesh, *box->tracer).render_visual(camera(), settings);
-  const materials::Image merged_image = Renderer(box->mesh, *box->merged_tracer).render_visual(camera(), settings);
+  const materials::Image mesh_image =
+      Renderer(box->mesh, *box->tracer).render_visual(camera(), settings);
+  const materials::Image merged_image =
+      Renderer(box->mesh, *box->merged_tracer).render_visual(camera(), settings);
   EXPECT_LE(static_cast<double>(differing_pixels(mesh_image, merged_image)),
             kEdgePixelShare * mesh_image.width() * mesh_image.height());
 }
@@ -52,7 +54,8 @@ TEST(MergedGeometry, FalseColourPicturesShowTheSameElements) {
   const mesh::ElementTable elements = mesh::detailed_elements(box->mesh);
   // A value per element that differs between neighbours: its index, cycled.
   std::vector<double> values;
-  for (std::size_t e = 0; e < elements.elements.size(); ++e) values.push_back(static_cast<double>(e % 17));
+  for (std::size_t e = 0; e < elements.elements.size(); ++e)
+    values.push_back(static_cast<double>(e % 17));
   FieldSettings settings;
   settings.samples_per_pixel = 1;
   settings.range = ValueRange{0.0, 16.0};

@@ -26,8 +26,9 @@ materials::Image random_image(int width, int height, std::uint32_t seed) {
   materials::Image image(width, height);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      image.set(x, y, {static_cast<std::uint8_t>(byte(random)), static_cast<std::uint8_t>(byte(random)),
-                       static_cast<std::uint8_t>(byte(random))});
+      image.set(x, y,
+                {static_cast<std::uint8_t>(byte(random)), static_cast<std::uint8_t>(byte(random)),
+                 static_cast<std::uint8_t>(byte(random))});
     }
   }
   return image;
@@ -86,7 +87,8 @@ TEST(MipTexture, EveryLevelKeepsTheImagesMeanInLinearLight) {
   const std::array<double, 3> odd_mean = level_mean(odd, 0);
   for (int level = 1; level < odd.level_count(); ++level) {
     const std::array<double, 3> m = level_mean(odd, level);
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(m[c], odd_mean[c], 0.03 * odd_mean[c]) << "level " << level;
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(m[c], odd_mean[c], 0.03 * odd_mean[c]) << "level " << level;
   }
   // Averaging is in linear light: black and white texels give 0.5, not sRGB mid-grey 0.21.
   materials::Image checker(2, 2, {0, 0, 0});
@@ -144,7 +146,8 @@ TEST(SurfaceAppearance, AFarSurfaceShowsItsTexturesMean) {
   float lowest = 1.0f, highest = 0.0f;
   for (int i = 0; i < 200; ++i) {
     const Vec2 uv{coordinate(random), coordinate(random)};
-    EXPECT_NEAR(relative_luminance(appearance.material_colour(ground, uv, far)), albedo, 2e-3 * albedo);
+    EXPECT_NEAR(relative_luminance(appearance.material_colour(ground, uv, far)), albedo,
+                2e-3 * albedo);
     const float near = relative_luminance(appearance.material_colour(ground, uv, 0.0f));
     lowest = std::min(lowest, near);
     highest = std::max(highest, near);

@@ -8,7 +8,8 @@ namespace urbanray::render {
 namespace {
 
 TEST(RenderMode, NamesReadBack) {
-  for (const RenderMode mode : kRenderModes) EXPECT_EQ(render_mode_from_string(to_string(mode)), mode);
+  for (const RenderMode mode : kRenderModes)
+    EXPECT_EQ(render_mode_from_string(to_string(mode)), mode);
   EXPECT_FALSE(render_mode_from_string("temperatur").has_value());
   EXPECT_EQ(render_mode_names(), "visual, temperature, shortwave, longwave, sky_view, sunlit");
 }

@@ -33,7 +33,8 @@ std::unique_ptr<BoxScene> make_box_scene() {
   box.scene.settings.patch_size_m = 2.0;
   scene::Building building;
   building.id = 1;
-  building.footprint_m = {{0.0, 0.0}, {kBoxLength_m, 0.0}, {kBoxLength_m, kBoxWidth_m}, {0.0, kBoxWidth_m}};
+  building.footprint_m = {
+      {0.0, 0.0}, {kBoxLength_m, 0.0}, {kBoxLength_m, kBoxWidth_m}, {0.0, kBoxWidth_m}};
   building.height_m = kBoxHeight_m;
   building.wall_material = catalog.default_wall();
   building.roof_material = catalog.default_roof();
@@ -52,7 +53,8 @@ std::unique_ptr<BoxScene> make_box_scene() {
     }
   }
   box.tracer = rt::make_ray_tracer(rt::default_backend(), box.mesh);
-  box.merged_tracer = rt::make_ray_tracer(rt::default_backend(), box.mesh, rt::PrimitiveSet::merged);
+  box.merged_tracer =
+      rt::make_ray_tracer(rt::default_backend(), box.mesh, rt::PrimitiveSet::merged);
   return owner;
 }
 

@@ -44,8 +44,9 @@ TEST(Srgb, TheByteTableIsTheFormula) {
   std::mt19937_64 random(20261212);
   for (int i = 0; i < 200000; ++i) {
     // Uniform in [-0.1, 1.1), and small values on a log scale, where the linear piece is.
-    const double x = i % 2 == 0 ? -0.1 + 1.2 * static_cast<double>(random() >> 11) * 0x1.0p-53
-                                : std::pow(10.0, -6.0 * static_cast<double>(random() >> 11) * 0x1.0p-53);
+    const double x = i % 2 == 0
+                         ? -0.1 + 1.2 * static_cast<double>(random() >> 11) * 0x1.0p-53
+                         : std::pow(10.0, -6.0 * static_cast<double>(random() >> 11) * 0x1.0p-53);
     ASSERT_EQ(srgb8_from_linear(x), std::lround(255.0 * srgb_encode(x))) << x;
   }
 }
@@ -60,7 +61,8 @@ TEST(Srgb, TheByteTableIsTheFormulaAtEveryEdge) {
   };
   const Srgb8Tables& tables = Srgb8Tables::get();
   for (int b = 0; b < 255; ++b) check(tables.thresholds[static_cast<std::size_t>(b)]);
-  for (int i = 0; i <= Srgb8Tables::kBuckets; ++i) check(static_cast<double>(i) / Srgb8Tables::kBuckets);
+  for (int i = 0; i <= Srgb8Tables::kBuckets; ++i)
+    check(static_cast<double>(i) / Srgb8Tables::kBuckets);
   // The largest value below 1 and the smallest above 0.
   EXPECT_EQ(srgb8_from_linear(std::nextafter(1.0, 0.0)), 255);
   EXPECT_EQ(srgb8_from_linear(std::numeric_limits<double>::denorm_min()), 0);

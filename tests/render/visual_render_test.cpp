@@ -9,8 +9,8 @@
 
 #include "materials/material_catalog.h"
 #include "materials/material_properties.h"
-#include "render/camera_samples.h"
 #include "materials/surface_textures.h"
+#include "render/camera_samples.h"
 #include "render/renderer.h"
 #include "render/surface_appearance.h"
 #include "render_test_scene.h"
@@ -56,9 +56,13 @@ TEST(VisualRender, ShadowedGroundIsDarkerThanLitGroundByTheSunTerm) {
   EXPECT_LT(shadowed.r, lit.r);
   // Exactly: asphalt's grey albedo a times ambient (the ground sees the whole sky), plus the
   // sun term 0.8 cos 45 where lit.
-  const double a = materials::material_properties(materials::MaterialCatalog::builtin().default_ground()).albedo;
+  const double a =
+      materials::material_properties(materials::MaterialCatalog::builtin().default_ground()).albedo;
   EXPECT_NEAR(shadowed.r, srgb8_from_linear(a * settings.sky_ambient), 1);
-  EXPECT_NEAR(lit.r, srgb8_from_linear(a * (settings.sky_ambient + settings.sun_irradiance_scale * std::sqrt(0.5))), 1);
+  EXPECT_NEAR(lit.r,
+              srgb8_from_linear(
+                  a * (settings.sky_ambient + settings.sun_irradiance_scale * std::sqrt(0.5))),
+              1);
   EXPECT_EQ(shadowed.r, shadowed.g);
   EXPECT_EQ(shadowed.g, shadowed.b);
 }
@@ -117,7 +121,8 @@ TEST(VisualRender, LookingAtNothingShowsTheSkyGradient) {
   const CameraFrame frame(camera);
   for (int y = 0; y < camera.height; ++y) {
     for (int x = 0; x < camera.width; ++x) {
-      const rt::Ray ray = frame.ray(x, y, pixel_sample_offset(settings.seed, x, y, 0, 1, camera.width));
+      const rt::Ray ray =
+          frame.ray(x, y, pixel_sample_offset(settings.seed, x, y, 0, 1, camera.width));
       const LinearRgb sky = sky_background(settings, to_double(ray.direction));
       const materials::Rgb8 c = image.at(x, y);
       EXPECT_EQ(c.r, srgb8_from_linear(sky.r)) << x << "," << y;
@@ -218,8 +223,9 @@ TEST(VisualRender, WithoutMaterialDetailWallsShowNoWindows) {
   std::uint32_t wall_patch = 0;
   for (std::uint32_t p = 0; p < box->mesh.patches.size(); ++p) {
     const mesh::Patch& patch = box->mesh.patches[p];
-    if (patch.kind == mesh::SurfaceKind::wall && patch.normal.y < -0.99 && patch.centroid_m.x > 2.0 &&
-        patch.centroid_m.x < 4.0 && patch.centroid_m.z > 3.6 && patch.centroid_m.z < 5.4) {
+    if (patch.kind == mesh::SurfaceKind::wall && patch.normal.y < -0.99 &&
+        patch.centroid_m.x > 2.0 && patch.centroid_m.x < 4.0 && patch.centroid_m.z > 3.6 &&
+        patch.centroid_m.z < 5.4) {
       wall_patch = p;
     }
   }
@@ -228,13 +234,15 @@ TEST(VisualRender, WithoutMaterialDetailWallsShowNoWindows) {
   ASSERT_EQ(layout.at(in_window).skin, materials::Skin::window);
   const LinearRgb window = appearance.reflectance(wall_patch, in_window, true);
   const LinearRgb plain = appearance.reflectance(wall_patch, in_window, false);
-  const LinearRgb window_texel{linear_from_srgb8(testing::kWindowTexel.r), linear_from_srgb8(testing::kWindowTexel.g),
+  const LinearRgb window_texel{linear_from_srgb8(testing::kWindowTexel.r),
+                               linear_from_srgb8(testing::kWindowTexel.g),
                                linear_from_srgb8(testing::kWindowTexel.b)};
   EXPECT_EQ(window.b, window_texel.b);
   EXPECT_NE(plain.b, window_texel.b);
   // Off the windows both agree.
   const Vec2 on_wall{5.0, 4.5};
-  EXPECT_EQ(appearance.reflectance(wall_patch, on_wall, true).r, appearance.reflectance(wall_patch, on_wall, false).r);
+  EXPECT_EQ(appearance.reflectance(wall_patch, on_wall, true).r,
+            appearance.reflectance(wall_patch, on_wall, false).r);
 }
 
 TEST(VisualRender, AccumulatingFramesIsTheMeanOfTheirSamples) {
@@ -262,7 +270,8 @@ TEST(VisualRender, AccumulatingFramesIsTheMeanOfTheirSamples) {
     frame.seed = seed;
     renderer.accumulate_visual(camera, frame, progressive);
   }
-  EXPECT_EQ(progressive.to_srgb8().at(camera.width / 2, 0), film.to_srgb8().at(camera.width / 2, 0));
+  EXPECT_EQ(progressive.to_srgb8().at(camera.width / 2, 0),
+            film.to_srgb8().at(camera.width / 2, 0));
   ImageFilm wrong_size(camera.width, camera.height + 1);
   EXPECT_THROW(renderer.accumulate_visual(camera, settings, wrong_size), std::invalid_argument);
 }

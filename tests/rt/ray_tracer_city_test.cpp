@@ -73,17 +73,20 @@ TEST_P(CityTest, MergedPrimitivesHitTheSamePatchesAsTheMeshs) {
     const std::vector<Ray> camera = support::camera_rays(
         {-1.2 * half_side_m, -0.9 * half_side_m, 0.6 * half_side_m}, {0, 0, 10}, 64, 48, 60.0);
     const std::vector<Ray> walls = support::hemisphere_rays_from_walls(mesh, 4000, seed);
-    for (const auto& [rays, coherence] : {std::pair{&camera, Coherence::coherent}, {&walls, Coherence::incoherent}}) {
+    for (const auto& [rays, coherence] :
+         {std::pair{&camera, Coherence::coherent}, {&walls, Coherence::incoherent}}) {
       const std::vector<Hit> expected = intersect_all(*reference, *rays);
       std::vector<Hit> hits = intersect_all(*merged, *rays, coherence);
       as_mesh_primitives(mesh, *rays, hits);
       const AgreementReport report = compare_hits(mesh, *rays, expected, hits);
       EXPECT_EQ(report.mismatches, 0u) << summary(report);
-      EXPECT_LE(static_cast<double>(report.ties), kMaxTieFraction * static_cast<double>(rays->size()))
+      EXPECT_LE(static_cast<double>(report.ties),
+                kMaxTieFraction * static_cast<double>(rays->size()))
           << summary(report);
       std::size_t compared = 0;
       for (std::size_t i = 0; i < rays->size(); ++i) {
-        if (!expected[i].hit() || !hits[i].hit() || expected[i].patch_id != hits[i].patch_id) continue;
+        if (!expected[i].hit() || !hits[i].hit() || expected[i].patch_id != hits[i].patch_id)
+          continue;
         ++compared;
         // Float distances of rays up to a few hundred metres: well under a millimetre.
         EXPECT_NEAR(hits[i].face_uv_m.x, expected[i].face_uv_m.x, 1e-3);
@@ -94,8 +97,10 @@ TEST_P(CityTest, MergedPrimitivesHitTheSamePatchesAsTheMeshs) {
       // Occlusion agrees with the closest hit.
       const std::vector<std::uint8_t> occluded = occluded_all(*merged, *rays, coherence);
       std::size_t disagreements = 0;
-      for (std::size_t i = 0; i < rays->size(); ++i) disagreements += (occluded[i] == 1) != expected[i].hit() ? 1 : 0;
-      EXPECT_LE(static_cast<double>(disagreements), kMaxTieFraction * static_cast<double>(rays->size()));
+      for (std::size_t i = 0; i < rays->size(); ++i)
+        disagreements += (occluded[i] == 1) != expected[i].hit() ? 1 : 0;
+      EXPECT_LE(static_cast<double>(disagreements),
+                kMaxTieFraction * static_cast<double>(rays->size()));
     }
   }
 }

@@ -54,25 +54,28 @@ TEST(SceneCamera, Errors) {
   EXPECT_TRUE(scene_fails(scene_with(cameras("name=\"a\" eye=\"0 0 9\" look_at=\"0 0 0\"")), 3, 5,
                           "<camera name=\"a\">: the camera looks straight up or down; give an "
                           "up=\"x y z\" not parallel to look_at - eye"));
-  EXPECT_TRUE(scene_fails(
-      scene_with(cameras("name=\"a\" eye=\"0 0 0\" look_at=\"1 0 0\" fov_deg=\"180\"")), 3, 50,
-      "<camera fov_deg=\"180\">: fov_deg must be within (0, 180) degrees"));
-  EXPECT_TRUE(scene_fails(
-      scene_with(cameras("name=\"a\" eye=\"0 0 0\" look_at=\"1 0 0\" width=\"0\"")), 3, 50,
-      "<camera width=\"0\">: width must be an integer within [1, 16384]"));
-  EXPECT_TRUE(scene_fails(scene_with(cameras("name=\"a\" eye=\"0 0\" look_at=\"1 0 0\"")), 3, 22,
-                          "<camera eye=\"0 0\">: expected three finite numbers \"x y z\", got '0 0'"));
+  EXPECT_TRUE(
+      scene_fails(scene_with(cameras("name=\"a\" eye=\"0 0 0\" look_at=\"1 0 0\" fov_deg=\"180\"")),
+                  3, 50, "<camera fov_deg=\"180\">: fov_deg must be within (0, 180) degrees"));
+  EXPECT_TRUE(
+      scene_fails(scene_with(cameras("name=\"a\" eye=\"0 0 0\" look_at=\"1 0 0\" width=\"0\"")), 3,
+                  50, "<camera width=\"0\">: width must be an integer within [1, 16384]"));
+  EXPECT_TRUE(
+      scene_fails(scene_with(cameras("name=\"a\" eye=\"0 0\" look_at=\"1 0 0\"")), 3, 22,
+                  "<camera eye=\"0 0\">: expected three finite numbers \"x y z\", got '0 0'"));
 }
 
 TEST(SceneCamera, NamesAreUnique) {
   const TempDir dir;
-  const auto file = dir.write("s.xml", scene_with("  <cameras>\n"
-                                                  "    <camera name=\"a\" eye=\"0 0 0\" look_at=\"1 0 0\"/>\n"
-                                                  "    <camera name=\"a\" eye=\"0 0 0\" look_at=\"0 1 0\"/>\n"
-                                                  "  </cameras>\n"));
+  const auto file =
+      dir.write("s.xml", scene_with("  <cameras>\n"
+                                    "    <camera name=\"a\" eye=\"0 0 0\" look_at=\"1 0 0\"/>\n"
+                                    "    <camera name=\"a\" eye=\"0 0 0\" look_at=\"0 1 0\"/>\n"
+                                    "  </cameras>\n"));
   EXPECT_TRUE(testing::throws_input_error(
       [&] { load_scene(file); }, file.string(), 4, 5,
-      "<camera name=\"a\">: duplicate camera name 'a' (first defined at " + file.string() + ":3:5)"));
+      "<camera name=\"a\">: duplicate camera name 'a' (first defined at " + file.string() +
+          ":3:5)"));
 }
 
 }  // namespace

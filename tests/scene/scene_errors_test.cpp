@@ -51,10 +51,11 @@ TEST(SceneErrors, BadVersion) {
 }
 
 TEST(SceneErrors, UnknownElement) {
-  EXPECT_TRUE(scene_fails(scene_with("  <settings/>\n  <bulding/>\n"), 3, 3,
-                          "<bulding>: unknown element in <scene>; valid: location, settings, physics, time, weather, "
-                          "ground, buildings, buildingList, cityConfiguration, surfaces, sensors, "
-                          "cameras"));
+  EXPECT_TRUE(scene_fails(
+      scene_with("  <settings/>\n  <bulding/>\n"), 3, 3,
+      "<bulding>: unknown element in <scene>; valid: location, settings, physics, time, weather, "
+      "ground, buildings, buildingList, cityConfiguration, surfaces, sensors, "
+      "cameras"));
   EXPECT_TRUE(scene_fails(scene_with("  <buildings>\n    <box/>\n  </buildings>\n"), 3, 5,
                           "<box>: unknown element in <buildings>; valid: building"));
   EXPECT_TRUE(
@@ -72,13 +73,13 @@ TEST(SceneErrors, UnknownAttribute) {
                           "<settings patch_sise_m>: unknown attribute; valid: patch_size_m, seed, "
                           "material_detail"));
   // A misspelt required attribute is reported as misspelt, not as missing.
-  EXPECT_TRUE(
-      scene_fails(scene_with("  <buildings>\n"
-                             "    <building id=\"1\" hieght_m=\"3\" x_m=\"0\"/>\n"
-                             "  </buildings>\n"),
-                  3, 22,
-                  "<building hieght_m>: unknown attribute; valid: id, x_m, y_m, length_m, "
-                  "width_m, height_m, rotation_deg, base_height_m, material, roof_material, genre"));
+  EXPECT_TRUE(scene_fails(
+      scene_with("  <buildings>\n"
+                 "    <building id=\"1\" hieght_m=\"3\" x_m=\"0\"/>\n"
+                 "  </buildings>\n"),
+      3, 22,
+      "<building hieght_m>: unknown attribute; valid: id, x_m, y_m, length_m, "
+      "width_m, height_m, rotation_deg, base_height_m, material, roof_material, genre"));
   EXPECT_TRUE(
       scene_fails(scene_with("  <buildings><building id=\"1\" height_m=\"1\">"
                              "<footprint closed=\"yes\">0,0 1,0 0,1</footprint>"

@@ -27,9 +27,10 @@ TEST(ScenePhysics, DefaultsWithoutTheElement) {
 TEST(ScenePhysics, ReadsEveryAttribute) {
   const TempDir dir;
   const Scene scene = load_scene(dir.write(
-      "s.xml", scene_with("  <physics sample_grid_n=\"3\" rays_per_point=\"128\" sensor_rays=\"100\" "
-                          "sky=\"isotropic\" below_horizon=\"sky\" spin_up_days=\"2\" "
-                          "indoor_temperature_C=\"22.5\" deep_soil_temperature_C=\"9\"/>\n")));
+      "s.xml",
+      scene_with("  <physics sample_grid_n=\"3\" rays_per_point=\"128\" sensor_rays=\"100\" "
+                 "sky=\"isotropic\" below_horizon=\"sky\" spin_up_days=\"2\" "
+                 "indoor_temperature_C=\"22.5\" deep_soil_temperature_C=\"9\"/>\n")));
   EXPECT_EQ(scene.physics.sample_grid_n, 3);
   EXPECT_EQ(scene.physics.rays_per_point, 128);
   EXPECT_EQ(scene.physics.sensor_rays, 100);
@@ -41,17 +42,21 @@ TEST(ScenePhysics, ReadsEveryAttribute) {
 }
 
 TEST(ScenePhysics, NamesTheBadAttributeAndTheValidChoices) {
-  EXPECT_TRUE(scene_fails(scene_with("  <physics sky=\"perezz\"/>\n"), 2, 12,
-                          "<physics sky=\"perezz\">: unknown sky 'perezz'; valid: perez, isotropic"));
-  EXPECT_TRUE(scene_fails(scene_with("  <physics below_horizon=\"water\"/>\n"), 2, 12,
-                          "<physics below_horizon=\"water\">: unknown below_horizon 'water'; valid: ground, sky"));
-  EXPECT_TRUE(scene_fails(scene_with("  <physics sample_grid_n=\"0\"/>\n"), 2, 12,
-                          "<physics sample_grid_n=\"0\">: sample_grid_n must be an integer within [1, 64]"));
-  EXPECT_TRUE(scene_fails(scene_with("  <physics spin_up_days=\"31\"/>\n"), 2, 12,
-                          "<physics spin_up_days=\"31\">: spin_up_days must be an integer within [0, 30]"));
+  EXPECT_TRUE(
+      scene_fails(scene_with("  <physics sky=\"perezz\"/>\n"), 2, 12,
+                  "<physics sky=\"perezz\">: unknown sky 'perezz'; valid: perez, isotropic"));
   EXPECT_TRUE(scene_fails(
-      scene_with("  <physics indoor_temperature_C=\"99\"/>\n"), 2, 12,
-      "<physics indoor_temperature_C=\"99\">: indoor_temperature_C must be within [-50, 60] degrees Celsius"));
+      scene_with("  <physics below_horizon=\"water\"/>\n"), 2, 12,
+      "<physics below_horizon=\"water\">: unknown below_horizon 'water'; valid: ground, sky"));
+  EXPECT_TRUE(scene_fails(
+      scene_with("  <physics sample_grid_n=\"0\"/>\n"), 2, 12,
+      "<physics sample_grid_n=\"0\">: sample_grid_n must be an integer within [1, 64]"));
+  EXPECT_TRUE(
+      scene_fails(scene_with("  <physics spin_up_days=\"31\"/>\n"), 2, 12,
+                  "<physics spin_up_days=\"31\">: spin_up_days must be an integer within [0, 30]"));
+  EXPECT_TRUE(scene_fails(scene_with("  <physics indoor_temperature_C=\"99\"/>\n"), 2, 12,
+                          "<physics indoor_temperature_C=\"99\">: indoor_temperature_C must be "
+                          "within [-50, 60] degrees Celsius"));
 }
 
 }  // namespace

@@ -76,8 +76,8 @@ TEST(Simulation, RunsModelsInOrderPhaseByPhaseAndSharesTypedFields) {
   simulation.run();
 
   const std::vector<std::string> expected = {
-      "setup degree_hours", "setup follower",   "initialise degree_hours", "step 0 degree_hours",
-      "step 0 follower",    "step 1 degree_hours", "step 1 follower",      "step 2 degree_hours",
+      "setup degree_hours", "setup follower",      "initialise degree_hours", "step 0 degree_hours",
+      "step 0 follower",    "step 1 degree_hours", "step 1 follower",         "step 2 degree_hours",
       "step 2 follower",    "finish degree_hours"};
   EXPECT_EQ(log, expected);
 
@@ -86,7 +86,8 @@ TEST(Simulation, RunsModelsInOrderPhaseByPhaseAndSharesTypedFields) {
   for (const double value : simulation.state().values(degree_hours.degree_hours)) {
     EXPECT_NEAR(value, total, 1e-9);
   }
-  for (const double value : simulation.state().values(follower.seen)) EXPECT_NEAR(value, total, 1e-9);
+  for (const double value : simulation.state().values(follower.seen))
+    EXPECT_NEAR(value, total, 1e-9);
 
   const auto fields = simulation.state().double_fields();
   ASSERT_EQ(fields.size(), 2u);

@@ -21,8 +21,14 @@ TEST(AirTemperatureCycle, ReachesMinAndMaxAtTheStatedHours) {
     const double t = air_temperature_C(cycle, h);
     EXPECT_GE(t, 12.0 - 1e-12);
     EXPECT_LE(t, 28.0 + 1e-12);
-    if (t < lowest) { lowest = t; hour_low = h; }
-    if (t > highest) { highest = t; hour_high = h; }
+    if (t < lowest) {
+      lowest = t;
+      hour_low = h;
+    }
+    if (t > highest) {
+      highest = t;
+      hour_high = h;
+    }
   }
   EXPECT_NEAR(hour_low, 5.5, 1.0 / 60.0);
   EXPECT_NEAR(hour_high, 15.0, 1.0 / 60.0);

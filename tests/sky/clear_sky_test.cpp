@@ -1,8 +1,8 @@
 #include "sky/clear_sky.h"
 
 #include <cmath>
-#include <numbers>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include <gtest/gtest.h>

@@ -83,13 +83,15 @@ TEST(SplitGlobalErbs, NoSunMeansAllDiffuseOrNothing) {
 }
 
 TEST(SplitGlobalErbs, OvercastIsMostlyDiffuseAndClearIsMostlyBeam) {
-  const double e0h = extraterrestrial_normal_irradiance_W_m2(172) * std::cos(30.0 * std::numbers::pi / 180);
+  const double e0h =
+      extraterrestrial_normal_irradiance_W_m2(172) * std::cos(30.0 * std::numbers::pi / 180);
   EXPECT_GT(split_global_erbs(0.1 * e0h, 30.0, 172).dhi_W_m2 / (0.1 * e0h), 0.98);
   EXPECT_NEAR(split_global_erbs(0.85 * e0h, 30.0, 172).dhi_W_m2 / (0.85 * e0h), 0.165, 1e-12);
 }
 
 TEST(SplitGlobalErbs, ClampsClearnessAboveOne) {
-  const double e0h = extraterrestrial_normal_irradiance_W_m2(172) * std::cos(20.0 * std::numbers::pi / 180);
+  const double e0h =
+      extraterrestrial_normal_irradiance_W_m2(172) * std::cos(20.0 * std::numbers::pi / 180);
   const IrradianceSplit s = split_global_erbs(1.1 * e0h, 20.0, 172);
   EXPECT_EQ(s.clearness_index, 1.0);
   // The beam of kt = 1 (kd = 0.165): 0.835 E0; the excess over E0 cos z is diffuse.

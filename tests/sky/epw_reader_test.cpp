@@ -154,7 +154,9 @@ TEST(EpwReader, EveryHourOfTheTypicalYearOnce) {
   const WeatherSeries series = read_shared(golden());
   std::size_t i = 0;
   for (int month = 1; month <= 12; ++month) {
-    const int days = month == 2 ? 28 : (month == 4 || month == 6 || month == 9 || month == 11) ? 30 : 31;
+    const int days = month == 2                                                ? 28
+                     : (month == 4 || month == 6 || month == 9 || month == 11) ? 30
+                                                                               : 31;
     for (int day = 1; day <= days; ++day) {
       for (int hour = 1; hour <= 24; ++hour, ++i) {
         ASSERT_EQ(find_record(series, month, day, hour), &series.records[i])
@@ -211,7 +213,8 @@ TEST(EpwReaderErrors, MissingFile) {
 }
 
 TEST(EpwReaderErrors, WrongFieldCountNamesTheLine) {
-  EXPECT_TRUE(epw_fails("epw_wrong_field_count.epw", 10, 0, "EPW data row: expected 35 fields, got 34"));
+  EXPECT_TRUE(
+      epw_fails("epw_wrong_field_count.epw", 10, 0, "EPW data row: expected 35 fields, got 34"));
 }
 
 TEST(EpwReaderErrors, NegativeIrradiance) {
@@ -245,8 +248,9 @@ TEST(EpwReaderErrors, Header) {
   EXPECT_TRUE(epw_fails("epw_short_header.epw", 5, 0,
                         "the file ends after 5 lines; an EPW file starts with 8 header lines"));
   // HOLIDAYS/DAYLIGHT SAVINGS left out: line 5 is COMMENTS 1.
-  EXPECT_TRUE(epw_fails("epw_missing_header_line.epw", 5, 1,
-                        "expected the EPW header line HOLIDAYS/DAYLIGHT SAVINGS, got 'COMMENTS 1'"));
+  EXPECT_TRUE(
+      epw_fails("epw_missing_header_line.epw", 5, 1,
+                "expected the EPW header line HOLIDAYS/DAYLIGHT SAVINGS, got 'COMMENTS 1'"));
   EXPECT_TRUE(epw_fails("epw_bad_location.epw", 1, 44,
                         "LOCATION latitude: 95.5 is out of range; valid: -90 to 90 deg"));
   EXPECT_TRUE(epw_fails("epw_unterminated_quote.epw", 6, 12,
@@ -325,11 +329,18 @@ TEST(WeatherLookup, InterpolationAcrossMonthsFromDifferentYears) {
 TEST(WeatherLookup, WindDirectionTakesTheShorterArcAndMissingValuesAreHeld) {
   WeatherSeries series;
   WeatherRecord a;
-  a.year = 2001; a.month = 3; a.day = 1; a.hour = 10;
-  a.wind_direction_deg = 350; a.air_temperature_C = 10; a.pressure_Pa = 100000;
+  a.year = 2001;
+  a.month = 3;
+  a.day = 1;
+  a.hour = 10;
+  a.wind_direction_deg = 350;
+  a.air_temperature_C = 10;
+  a.pressure_Pa = 100000;
   WeatherRecord b = a;
   b.hour = 11;
-  b.wind_direction_deg = 10; b.air_temperature_C = 12; b.pressure_Pa.reset();
+  b.wind_direction_deg = 10;
+  b.air_temperature_C = 12;
+  b.pressure_Pa.reset();
   series.records = {a, b};
   const auto at = weather_at(series, 3, 1, 10.5);
   ASSERT_TRUE(at);

@@ -52,8 +52,8 @@ TEST(Forcing, DayOfYear) {
 
 TEST(Forcing, ClearSkyFollowsTheSunAndTheTemperatureCycle) {
   WeatherSource source;  // clear sky, defaults: 15..25 C at 05 h and 15 h, RH 60 %
-  const auto steps =
-      compute_forcing(kGothenburgSite, period("2021-06-21T00:00", "2021-06-21T23:00", 60, 1), source);
+  const auto steps = compute_forcing(kGothenburgSite,
+                                     period("2021-06-21T00:00", "2021-06-21T23:00", 60, 1), source);
   ASSERT_EQ(steps.size(), 24u);
   for (const ForcingStep& step : steps) {
     const double cos_zenith = std::cos(step.sun_zenith_deg * kPi / 180.0);

@@ -20,8 +20,8 @@ inline ::testing::AssertionResult fails_with(const std::function<void()>& action
         error.message().find(text) == std::string::npos) {
       return ::testing::AssertionFailure()
              << "got " << error.what() << " (line " << error.location().line << ", column "
-             << error.location().column << "); expected " << line << ":" << column << " '"
-             << text << "'";
+             << error.location().column << "); expected " << line << ":" << column << " '" << text
+             << "'";
     }
     return ::testing::AssertionSuccess();
   }

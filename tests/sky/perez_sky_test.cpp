@@ -103,9 +103,9 @@ TEST(PerezCoefficients, MatchTheTableByHand) {
 TEST(PerezRelativeRadiance, IsTheModelFunction) {
   const PerezCoefficients p{-1.0, -0.3, 10.0, -3.0, 0.45};
   const double zeta = 0.7, gamma = 0.4;
-  const double expected = (1.0 - std::exp(-0.3 / std::cos(zeta))) *
-                          (1.0 + 10.0 * std::exp(-3.0 * gamma) +
-                           0.45 * std::cos(gamma) * std::cos(gamma));
+  const double expected =
+      (1.0 - std::exp(-0.3 / std::cos(zeta))) *
+      (1.0 + 10.0 * std::exp(-3.0 * gamma) + 0.45 * std::cos(gamma) * std::cos(gamma));
   EXPECT_NEAR(perez_relative_radiance(p, zeta, gamma), expected, 1e-12);
 }
 
@@ -196,12 +196,10 @@ TEST(TregenzaPatches, HaveTheStandardBandsAndSolidAngles) {
   // 84 deg east of north; the last is the zenith.
   EXPECT_NEAR(patches[0].direction.y, std::cos(6.0 * kPi / 180.0), 1e-12);
   EXPECT_NEAR(patches[0].direction.x, 0.0, 1e-12);
-  EXPECT_NEAR(std::atan2(patches[7].direction.x, patches[7].direction.y) * 180.0 / kPi, 84.0,
-              1e-9);
+  EXPECT_NEAR(std::atan2(patches[7].direction.x, patches[7].direction.y) * 180.0 / kPi, 84.0, 1e-9);
   EXPECT_NEAR(patches[144].direction.z, 1.0, 1e-12);
   // The cap: 2 pi (1 - sin 84 deg) = 0.034416 sr.
-  EXPECT_NEAR(patches[144].solid_angle_sr, 2.0 * kPi * (1.0 - std::sin(84.0 * kPi / 180.0)),
-              1e-12);
+  EXPECT_NEAR(patches[144].solid_angle_sr, 2.0 * kPi * (1.0 - std::sin(84.0 * kPi / 180.0)), 1e-12);
 }
 
 TEST(TregenzaPatches, IsotropicSharesAreProjectedSolidAngles) {

@@ -118,8 +118,8 @@ TEST(UmepMetReader, DirectIsNormalAndTheSunIsAtTheHoursMiddle) {
       ++sunny_rows;
       const double global = *r.global_horizontal_W_m2;
       const double middle = solar_altitude_deg(days[f], r.hour - 0.5, 57.707, 11.967, 1.0);
-      const double closure =
-          *r.diffuse_horizontal_W_m2 + *r.direct_normal_W_m2 * std::sin(middle * std::numbers::pi / 180);
+      const double closure = *r.diffuse_horizontal_W_m2 +
+                             *r.direct_normal_W_m2 * std::sin(middle * std::numbers::pi / 180);
       EXPECT_NEAR(closure, global, 0.02 * global + 3.0) << dates[f] << " hour " << r.hour;
       // The other readings of row hour it: the sun at it+1 (the record's end), at it (the
       // label as an instant), or at it-0.5 (SUEWS's documented end-of-period stamp: (it-1, it]).
@@ -183,8 +183,8 @@ TEST(UmepMetReaderErrors, MissingFile) {
 }
 
 TEST(UmepMetReaderErrors, EachNamesItsLineAndColumn) {
-  EXPECT_TRUE(umep_fails("umep_wrong_field_count.txt", 3, 0,
-                         "UMEP met row: expected 24 fields, got 23"));
+  EXPECT_TRUE(
+      umep_fails("umep_wrong_field_count.txt", 3, 0, "UMEP met row: expected 24 fields, got 23"));
   EXPECT_TRUE(umep_fails("umep_negative_kdn.txt", 4, 81,
                          "column 15 (Kdn, W/m2): -3.5 is negative; expected 0 to 2000, or -999 for "
                          "missing"));
@@ -193,14 +193,15 @@ TEST(UmepMetReaderErrors, EachNamesItsLineAndColumn) {
                          "missing"));
   EXPECT_TRUE(umep_fails("umep_bad_day.txt", 2, 6,
                          "column 2 (id): 366 is out of range for 2007; expected 1 to 365"));
-  EXPECT_TRUE(umep_fails("umep_bad_hour.txt", 2, 9,
-                         "column 3 (it): 24 is out of range; expected 0 to 23"));
+  EXPECT_TRUE(
+      umep_fails("umep_bad_hour.txt", 2, 9, "column 3 (it): 24 is out of range; expected 0 to 23"));
   EXPECT_TRUE(umep_fails("umep_pressure_hpa.txt", 2, 69,
                          "column 13 (press, kPa): 1013 is out of range; expected 30 to 110"));
   EXPECT_TRUE(umep_fails("umep_no_header.txt", 1, 1,
                          "expected the UMEP met header line, starting with '%'"));
-  EXPECT_TRUE(umep_fails("umep_duplicate_hour.txt", 3, 0,
-                         "a second row for hour it=5 of day 60; only hourly UMEP met files are read"));
+  EXPECT_TRUE(
+      umep_fails("umep_duplicate_hour.txt", 3, 0,
+                 "a second row for hour it=5 of day 60; only hourly UMEP met files are read"));
 }
 
 }  // namespace

@@ -15,7 +15,9 @@ render::ImageFilm gradient_film(int width, int height) {
   render::ImageFilm film(width, height);
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      film.add(x, y, {static_cast<float>(x) / static_cast<float>(width), static_cast<float>(y) / static_cast<float>(height), 0.5f});
+      film.add(x, y,
+               {static_cast<float>(x) / static_cast<float>(width),
+                static_cast<float>(y) / static_cast<float>(height), 0.5f});
     }
   }
   return film;
@@ -33,7 +35,8 @@ TEST(DisplayPicture, AHalfSizeFilmShowsAsTwoByTwoBlocks) {
   ASSERT_EQ(picture.width(), 20);
   ASSERT_EQ(picture.height(), 12);
   for (int y = 0; y < 12; ++y) {
-    for (int x = 0; x < 20; ++x) ASSERT_EQ(picture.at(x, y), mean.at(x / 2, y / 2)) << x << "," << y;
+    for (int x = 0; x < 20; ++x)
+      ASSERT_EQ(picture.at(x, y), mean.at(x / 2, y / 2)) << x << "," << y;
   }
   // An odd display size (the film rounded up): every display pixel still has a film pixel.
   const materials::Image odd = display_picture(gradient_film(11, 7), 21, 13, std::nullopt);
@@ -51,16 +54,24 @@ TEST(DisplayPicture, FieldModesCarryTheColourBar) {
 }
 
 TEST(StatusLine, SaysTheRateModeTimeAndSamples) {
-  const StatusLine status{.frames_per_second = 12.46, .mode = render::RenderMode::temperature,
-                          .step_label = "2003-07-30T12:30:00+01:00", .step = 2, .step_count = 24,
-                          .samples_per_pixel = 64, .sample_cap = 256, .material_detail = false, .notice = {}};
-  EXPECT_EQ(status_text(status), "12.5 fps  temperature  2003-07-30T12:30:00+01:00 (3/24)  64/256 spp  detail off");
+  const StatusLine status{.frames_per_second = 12.46,
+                          .mode = render::RenderMode::temperature,
+                          .step_label = "2003-07-30T12:30:00+01:00",
+                          .step = 2,
+                          .step_count = 24,
+                          .samples_per_pixel = 64,
+                          .sample_cap = 256,
+                          .material_detail = false,
+                          .notice = {}};
+  EXPECT_EQ(status_text(status),
+            "12.5 fps  temperature  2003-07-30T12:30:00+01:00 (3/24)  64/256 spp  detail off");
   StatusLine visual = status;
   visual.mode = render::RenderMode::visual;
   visual.frames_per_second = 0.0;
   visual.notice = "no shortwave field to show";
   EXPECT_EQ(status_text(visual),
-            "no shortwave field to show  - fps  visual  2003-07-30T12:30:00+01:00 (3/24)  64/256 spp  detail off");
+            "no shortwave field to show  - fps  visual  2003-07-30T12:30:00+01:00 (3/24)  64/256 "
+            "spp  detail off");
 }
 
 TEST(StatusLine, IsDrawnBottomLeftAndStopsAtTheColourBar) {

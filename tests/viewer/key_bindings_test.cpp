@@ -51,7 +51,8 @@ TEST(KeyBindings, EveryActionHasAKey) {
 }
 
 TEST(KeyBindings, OtherKeysDoNothing) {
-  for (const int key : {GLFW_KEY_X, GLFW_KEY_0, GLFW_KEY_7, GLFW_KEY_SPACE, GLFW_KEY_UNKNOWN, GLFW_KEY_LEFT_SHIFT}) {
+  for (const int key : {GLFW_KEY_X, GLFW_KEY_0, GLFW_KEY_7, GLFW_KEY_SPACE, GLFW_KEY_UNKNOWN,
+                        GLFW_KEY_LEFT_SHIFT}) {
     EXPECT_FALSE(action_for_key(key).has_value()) << "key " << key;
   }
 }

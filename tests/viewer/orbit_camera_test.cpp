@@ -16,8 +16,11 @@ namespace {
 constexpr double kTol = 1e-9;
 
 render::Camera street_camera() {
-  return render::Camera{.eye = {-40.0, -60.0, 35.0}, .look_at = {20.0, 20.0, 5.0}, .fov_deg = 50.0,
-                        .width = 160, .height = 90};
+  return render::Camera{.eye = {-40.0, -60.0, 35.0},
+                        .look_at = {20.0, 20.0, 5.0},
+                        .fov_deg = 50.0,
+                        .width = 160,
+                        .height = 90};
 }
 
 void expect_near(const Vec3& a, const Vec3& b, double tol = kTol) {
@@ -34,7 +37,8 @@ TEST(OrbitCamera, StartsFromTheCameraItIsGiven) {
   EXPECT_NEAR(orbit.distance_m(), length(camera.eye - camera.look_at), kTol);
   // From (-40, -60) toward (20, 20): looking north-east, azimuth atan2(60, 80).
   EXPECT_NEAR(orbit.yaw_rad(), std::atan2(60.0, 80.0), kTol);
-  EXPECT_NEAR(orbit.pitch_rad(), std::asin(30.0 / std::sqrt(60.0 * 60.0 + 80.0 * 80.0 + 30.0 * 30.0)), kTol);
+  EXPECT_NEAR(orbit.pitch_rad(),
+              std::asin(30.0 / std::sqrt(60.0 * 60.0 + 80.0 * 80.0 + 30.0 * 30.0)), kTol);
   const render::Camera again = orbit.camera(160, 90);
   EXPECT_EQ(again.width, 160);
   EXPECT_EQ(again.height, 90);
@@ -76,7 +80,8 @@ TEST(OrbitCamera, PitchIsClampedShortOfStraightUpAndDown) {
   EXPECT_LT(orbit.eye().z, orbit.target().z);
   EXPECT_FALSE(orbit.camera(32, 24).problem());
   // A camera looking straight down starts 1 degree off the vertical, facing north.
-  const OrbitCamera down(render::Camera{.eye = {0.0, 0.0, 100.0}, .look_at = {0.0, 0.0, 0.0}, .up = {0.0, 1.0, 0.0}});
+  const OrbitCamera down(
+      render::Camera{.eye = {0.0, 0.0, 100.0}, .look_at = {0.0, 0.0, 0.0}, .up = {0.0, 1.0, 0.0}});
   EXPECT_DOUBLE_EQ(down.pitch_rad(), kMaxPitch_rad);
   EXPECT_DOUBLE_EQ(down.yaw_rad(), 0.0);
   EXPECT_GT(down.forward().y, 0.0);

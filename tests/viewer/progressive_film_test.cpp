@@ -8,8 +8,10 @@ namespace urbanray::viewer {
 namespace {
 
 FrameRequest still_request() {
-  return FrameRequest{render::Camera{.eye = {0.0, -50.0, 20.0}, .look_at = {0.0, 0.0, 5.0}, .width = 32, .height = 24},
-                      ViewState{}};
+  return FrameRequest{
+      render::Camera{
+          .eye = {0.0, -50.0, 20.0}, .look_at = {0.0, 0.0, 5.0}, .width = 32, .height = 24},
+      ViewState{}};
 }
 
 // Runs one frame, adding the pass (no pixels: the logic is what is tested).

@@ -24,7 +24,8 @@ class BoxViewSource final : public ViewSource {
     for (const mesh::Element& element : detailed_.elements) {
       const double value = element.material == glass ? 10.0 : 0.0;
       detailed_values_.push_back(value);
-      per_patch_values_[element.patch_id] += element.area_fraction * value;  // the area-weighted mean
+      per_patch_values_[element.patch_id] +=
+          element.area_fraction * value;  // the area-weighted mean
     }
   }
 
@@ -35,13 +36,16 @@ class BoxViewSource final : public ViewSource {
     if (step == 1) return normalize(Vec3{-1.0, 0.0, 0.3});  // low in the west
     return normalize(Vec3{0.0, 1.0, -0.5});                 // below the horizon
   }
-  bool has_field(render::RenderMode mode) const override { return mode == render::RenderMode::temperature || mode == render::RenderMode::sky_view; }
+  bool has_field(render::RenderMode mode) const override {
+    return mode == render::RenderMode::temperature || mode == render::RenderMode::sky_view;
+  }
   bool has_material_detail() const override { return true; }
   FieldView field(render::RenderMode mode, int /*step*/, bool material_detail) const override {
     FieldView view;
     view.element_values = material_detail ? detailed_values_ : per_patch_values_;
     view.elements = material_detail ? &detailed_ : &per_patch_;
-    view.label = mode == render::RenderMode::temperature ? "surface temperature" : "sky view factor";
+    view.label =
+        mode == render::RenderMode::temperature ? "surface temperature" : "sky view factor";
     view.unit = mode == render::RenderMode::temperature ? "K" : "";
     view.range = {0.0, 10.0};
     return view;

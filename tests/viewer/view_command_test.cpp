@@ -40,7 +40,8 @@ bool have_xvfb_run() { return std::system("command -v xvfb-run >/dev/null 2>&1")
 // them by. The viewer's own code is leak-checked by urbanray_viewer_tests (everything but the
 // window).
 std::string xvfb() {
-  return "xvfb-run -a -s '-screen 0 640x480x24' env ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" ";
+  return "xvfb-run -a -s '-screen 0 640x480x24' env "
+         "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" ";
 }
 
 // Whether every pixel of column x has the same colour.
@@ -55,7 +56,8 @@ class ViewCommand : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("urbanray_view_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("urbanray_view_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     scene_ = dir_ / "scene.xml";
@@ -77,8 +79,9 @@ class ViewCommand : public ::testing::Test {
 TEST_F(ViewCommand, RendersFramesAndSavesAScreenshotOfTheAskedSize) {
   if (!have_xvfb_run()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
   const fs::path shot = dir_ / "shot.png";
-  const Result result =
-      view("view " + scene_.string() + " --frames 3 --screenshot " + shot.string() + " --size 64x48", true);
+  const Result result = view(
+      "view " + scene_.string() + " --frames 3 --screenshot " + shot.string() + " --size 64x48",
+      true);
   ASSERT_EQ(result.exit_code, 0) << result.output;
   EXPECT_NE(result.output.find("screenshot: " + shot.string()), std::string::npos) << result.output;
   ASSERT_TRUE(fs::exists(shot));
@@ -100,14 +103,16 @@ TEST_F(ViewCommand, RendersFramesAndSavesAScreenshotOfTheAskedSize) {
 TEST_F(ViewCommand, ShowsARunsFieldWithItsColourBar) {
   if (!have_xvfb_run()) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
   const fs::path run = dir_ / "run";
-  const Result ran = run_shell(std::string(URBANRAY_EXECUTABLE) + " run " + scene_.string() + " --out " +
-                               run.string() + " --sample-grid 2 --rays-per-point 16 --sensor-rays 16 --spin-up-days 0");
+  const Result ran = run_shell(
+      std::string(URBANRAY_EXECUTABLE) + " run " + scene_.string() + " --out " + run.string() +
+      " --sample-grid 2 --rays-per-point 16 --sensor-rays 16 --spin-up-days 0");
   ASSERT_EQ(ran.exit_code, 0) << ran.output;
   const fs::path field = dir_ / "temperature.png";
   const fs::path visual = dir_ / "visual.png";
-  const Result shown = view("view " + scene_.string() + " --run " + run.string() +
-                                " --mode temperature --frames 2 --size 96x64 --screenshot " + field.string(),
-                            true);
+  const Result shown =
+      view("view " + scene_.string() + " --run " + run.string() +
+               " --mode temperature --frames 2 --size 96x64 --screenshot " + field.string(),
+           true);
   ASSERT_EQ(shown.exit_code, 0) << shown.output;
   const Result plain = view("view " + scene_.string() + " --run " + run.string() +
                                 " --frames 2 --size 96x64 --screenshot " + visual.string(),
@@ -142,7 +147,8 @@ TEST_F(ViewCommand, InputErrorsComeBeforeTheDisplay) {
   const Result size = view("view " + scene_.string() + " --size 64by48", false);
   EXPECT_EQ(size.exit_code, 2) << size.output;
   EXPECT_NE(size.output.find("--size"), std::string::npos) << size.output;
-  const Result shot = view("view " + scene_.string() + " --screenshot " + (dir_ / "no/such/dir/x.png").string(), false);
+  const Result shot = view(
+      "view " + scene_.string() + " --screenshot " + (dir_ / "no/such/dir/x.png").string(), false);
   EXPECT_EQ(shot.exit_code, 2) << shot.output;
   const Result frames = view("view " + scene_.string() + " --frames 0", false);
   EXPECT_EQ(frames.exit_code, 2) << frames.output;

@@ -11,7 +11,8 @@ namespace urbanray::viewer {
 namespace {
 
 ViewChoices all_modes(int step_count = 1) {
-  return ViewChoices{.modes = {render::kRenderModes.begin(), render::kRenderModes.end()}, .step_count = step_count,
+  return ViewChoices{.modes = {render::kRenderModes.begin(), render::kRenderModes.end()},
+                     .step_count = step_count,
                      .material_detail = true};
 }
 
@@ -26,9 +27,10 @@ TEST(ViewState, NextModeCyclesThroughTheAvailableModesInOrder) {
     EXPECT_TRUE(apply(state, ViewAction::next_mode, all_modes()).changed);
     seen.push_back(state.mode);
   }
-  const std::vector<render::RenderMode> expected = {render::RenderMode::visual,   render::RenderMode::temperature, render::RenderMode::shortwave,
-                                          render::RenderMode::longwave, render::RenderMode::sky_view,    render::RenderMode::sunlit,
-                                          render::RenderMode::visual};
+  const std::vector<render::RenderMode> expected = {
+      render::RenderMode::visual,   render::RenderMode::temperature, render::RenderMode::shortwave,
+      render::RenderMode::longwave, render::RenderMode::sky_view,    render::RenderMode::sunlit,
+      render::RenderMode::visual};
   EXPECT_EQ(seen, expected);
   // Only the visual mode: M changes nothing.
   EXPECT_FALSE(apply(state, ViewAction::next_mode, modes({render::RenderMode::visual})).changed);
@@ -93,7 +95,8 @@ TEST(ViewState, DetailTogglesWhereTheSourceHasIt) {
 TEST(ViewState, WindowActionsLeaveTheState) {
   ViewState state{.mode = render::RenderMode::sunlit, .step = 3, .material_detail = false};
   const ViewState before = state;
-  for (const ViewAction action : {ViewAction::screenshot, ViewAction::reset_view, ViewAction::quit}) {
+  for (const ViewAction action :
+       {ViewAction::screenshot, ViewAction::reset_view, ViewAction::quit}) {
     EXPECT_FALSE(apply(state, action, all_modes(5)).changed);
     EXPECT_EQ(state, before);
   }

@@ -25,8 +25,11 @@ constexpr int kHeight = 64;
 render::Camera south_wall_camera() {
   // Head-on to the south wall (y = 0) from 20 m; middle-floor windows at x in [2, 4) and
   // [6, 8), z in [3.75, 5.25).
-  return render::Camera{.eye = {5.0, -20.0, 4.5}, .look_at = {5.0, 0.0, 4.5}, .fov_deg = 40.0,
-                        .width = kWidth, .height = kHeight};
+  return render::Camera{.eye = {5.0, -20.0, 4.5},
+                        .look_at = {5.0, 0.0, 4.5},
+                        .fov_deg = 40.0,
+                        .width = kWidth,
+                        .height = kHeight};
 }
 
 struct Fixture {
@@ -74,10 +77,12 @@ TEST(ViewerSession, TheConvergedPictureIsTheRendersOfAsManySamples) {
   render::VisualSettings visual;
   visual.sun_direction = f.source.sun_direction(0);
   visual.samples_per_pixel = 64;
-  const materials::Image reference = f.renderer.render_visual(session.orbit().camera(kWidth, kHeight), visual);
+  const materials::Image reference =
+      f.renderer.render_visual(session.orbit().camera(kWidth, kHeight), visual);
   double total_difference = 0.0;
   for (int y = 0; y < kHeight; ++y) {
-    for (int x = 0; x < kWidth; ++x) total_difference += channel_difference(frame.picture.at(x, y), reference.at(x, y));
+    for (int x = 0; x < kWidth; ++x)
+      total_difference += channel_difference(frame.picture.at(x, y), reference.at(x, y));
   }
   EXPECT_LT(total_difference / (kWidth * kHeight), 1.5);
 }
@@ -131,8 +136,10 @@ TEST(ViewerSession, PanScrollAndResetView) {
 TEST(ViewerSession, WindowsShowTheirOwnValueWithDetailAndThePatchMeanWithout) {
   Fixture f;
   ViewerSession session(f.renderer, f.source, south_wall_camera());
-  EXPECT_EQ(session.choices().modes,
-            (std::vector<render::RenderMode>{render::RenderMode::visual, render::RenderMode::temperature, render::RenderMode::sky_view}));
+  EXPECT_EQ(
+      session.choices().modes,
+      (std::vector<render::RenderMode>{render::RenderMode::visual, render::RenderMode::temperature,
+                                       render::RenderMode::sky_view}));
   EXPECT_EQ(session.choices().step_count, 3);
   ASSERT_TRUE(session.on_action(ViewAction::show_temperature, 0.0).changed);
   FramePictures frame;
@@ -142,7 +149,9 @@ TEST(ViewerSession, WindowsShowTheirOwnValueWithDetailAndThePatchMeanWithout) {
   const int wx = static_cast<int>(window->x), wy = static_cast<int>(window->y);
   // Glass is 10, the top of the range: the map's last colour (within the view shading's
   // 1 - 0.3 (1 - cos) of a ray 6 degrees off the wall's normal).
-  EXPECT_LE(channel_difference(frame.picture.at(wx, wy), render::colour_map_srgb8(render::ColourMap::viridis, 1.0)), 3);
+  EXPECT_LE(channel_difference(frame.picture.at(wx, wy),
+                               render::colour_map_srgb8(render::ColourMap::viridis, 1.0)),
+            3);
   // The field picture carries the colour bar; the screenshot picture has no status line.
   EXPECT_EQ(frame.picture, display_picture(session.film().film(), kWidth, kHeight,
                                            colour_bar_of(f.source, session.view())));
@@ -157,7 +166,8 @@ TEST(ViewerSession, WindowsShowTheirOwnValueWithDetailAndThePatchMeanWithout) {
   EXPECT_LE(channel_difference(frame.picture.at(wx, wy),
                                render::colour_map_srgb8(render::ColourMap::viridis, glass_share)),
             3);
-  EXPECT_GT(channel_difference(frame.picture.at(wx, wy), render::colour_map_srgb8(render::ColourMap::viridis, 1.0)),
+  EXPECT_GT(channel_difference(frame.picture.at(wx, wy),
+                               render::colour_map_srgb8(render::ColourMap::viridis, 1.0)),
             10);
 }
 
@@ -170,8 +180,9 @@ TEST(ViewerSession, ARefusedModeIsExplainedOnScreenNotInTheScreenshot) {
   EXPECT_EQ(session.view().mode, render::RenderMode::visual);
   const FramePictures frame = session.render_frame(kWidth, kHeight, 0.0);
   EXPECT_EQ(frame.picture, display_picture(session.film().film(), kWidth, kHeight, std::nullopt));
-  EXPECT_NE(frame.displayed.at(1, kHeight - 2), frame.picture.at(1, kHeight - 2));  // the status strip
-  EXPECT_EQ(frame.displayed.at(kWidth / 2, 0), frame.picture.at(kWidth / 2, 0));    // nothing else
+  EXPECT_NE(frame.displayed.at(1, kHeight - 2),
+            frame.picture.at(1, kHeight - 2));  // the status strip
+  EXPECT_EQ(frame.displayed.at(kWidth / 2, 0), frame.picture.at(kWidth / 2, 0));  // nothing else
 }
 
 TEST(ViewerSession, TheTimeStepMovesTheSun) {

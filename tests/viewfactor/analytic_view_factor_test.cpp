@@ -85,15 +85,16 @@ TEST(AnalyticViewFactor, OneUnitSquarePatchIsWithinThreeStandardErrors) {
 }
 
 TEST(AnalyticViewFactor, ReciprocityHoldsWithinTheCombinedStandardError) {
-  for (const auto& scene : {testing::opposed_unit_squares(), testing::perpendicular_unit_squares()}) {
+  for (const auto& scene :
+       {testing::opposed_unit_squares(), testing::perpendicular_unit_squares()}) {
     const auto p = prepare(scene);
     const ViewFactors vf = compute_view_factors(*p.mesh, p.elements, *p.tracer, {}, kSeed);
     const double a0 = p.elements.elements[0].area_m2;
     const double a1 = p.elements.elements[1].area_m2;
     const double lhs = a0 * vf.factors.factor_between(0, 1);
     const double rhs = a1 * vf.factors.factor_between(1, 0);
-    const double combined = std::hypot(a0 * vf.factors.stderr_between(0, 1),
-                                       a1 * vf.factors.stderr_between(1, 0));
+    const double combined =
+        std::hypot(a0 * vf.factors.stderr_between(0, 1), a1 * vf.factors.stderr_between(1, 0));
     EXPECT_GT(combined, 0.0);
     EXPECT_LE(std::abs(lhs - rhs), 3.0 * combined);
   }

@@ -33,8 +33,8 @@ TEST(ViewFactorDeterminism, BatchSizeDoesNotChangeResults) {
   const auto p = testing::prepare(testing::street_canyon(1.0, 2.0, 12.0));
   ViewFactorSettings one_point_batches;
   one_point_batches.rays_per_batch = 1;
-  testing::expect_identical(run(p, 11),
-                   compute_view_factors(*p.mesh, p.elements, *p.tracer, one_point_batches, 11));
+  testing::expect_identical(
+      run(p, 11), compute_view_factors(*p.mesh, p.elements, *p.tracer, one_point_batches, 11));
 }
 
 TEST(ViewFactorDeterminism, AnotherSeedGivesOtherSamples) {

@@ -6,9 +6,9 @@
 
 #include <cmath>
 #include <cstdio>
-#include <string>
 #include <cstring>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "viewfactor/hemisphere_batch.h"
@@ -50,13 +50,13 @@ TEST(HemisphereBatch, ScalarLoopGivesTheDirectionsOfStratifiedCosineDirection) {
       const Frame f = test_frames()[point % 7];
       RandomStream loop_rng(3, kHemisphereStream, point);
       RandomStream one_rng(3, kHemisphereStream, point);
-      strata.for_each_direction(loop_rng, f.tangent, f.bitangent, f.normal,
-                                [&](int r, const Vec3& direction) {
-                                  const Vec3 expected = stratified_cosine_direction(
-                                      r, count, one_rng, f.tangent, f.bitangent, f.normal);
-                                  EXPECT_EQ(std::memcmp(&direction, &expected, sizeof expected), 0)
-                                      << "count " << count << " ray " << r;
-                                });
+      strata.for_each_direction(
+          loop_rng, f.tangent, f.bitangent, f.normal, [&](int r, const Vec3& direction) {
+            const Vec3 expected =
+                stratified_cosine_direction(r, count, one_rng, f.tangent, f.bitangent, f.normal);
+            EXPECT_EQ(std::memcmp(&direction, &expected, sizeof expected), 0)
+                << "count " << count << " ray " << r;
+          });
     }
   }
 }
@@ -83,9 +83,8 @@ TEST(HemisphereBatch, VectorKernelsGiveTheScalarRaysBitForBit) {
         const Vec3f origin{1.5f, -2.0f, 3.25f};
         scalar.fill(stream, f.tangent, f.bitangent, f.normal, origin, expected.data(),
                     expected_patch.data());
-        fallbacks += static_cast<std::size_t>(
-            fast.fill(stream, f.tangent, f.bitangent, f.normal, origin, actual.data(),
-                      actual_patch.data()));
+        fallbacks += static_cast<std::size_t>(fast.fill(
+            stream, f.tangent, f.bitangent, f.normal, origin, actual.data(), actual_patch.data()));
         for (std::size_t r = 0; r < expected.size(); ++r) {
           mismatches += same_bits(expected[r], actual[r]) ? 0 : 1;
           // The patch, where it means something (upward rays): the exact one.

@@ -42,9 +42,9 @@ ViewFactors serial_view_factors(const mesh::Mesh& mesh, const mesh::ElementTable
     const Vec3f origin =
         to_float(point.position_m + point.normal * ray_origin_offset_m(point.position_m));
     for (int r = 0; r < m; ++r) {
-      rays[static_cast<std::size_t>(r)] = rt::Ray{
-          origin, to_float(stratified_cosine_direction(r, m, rng, frame.u_axis, frame.v_axis,
-                                                       point.normal))};
+      rays[static_cast<std::size_t>(r)] =
+          rt::Ray{origin, to_float(stratified_cosine_direction(r, m, rng, frame.u_axis,
+                                                               frame.v_axis, point.normal))};
     }
     tracer.intersect(rays, hits, rt::Coherence::incoherent);
     result.rays_traced += rays.size();
@@ -101,7 +101,8 @@ void expect_matches_serial(const testing::Prepared& p, const mesh::ElementTable&
   for (const std::size_t threads : {std::size_t{1}, std::size_t{2}}) {
     const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
     SCOPED_TRACE(threads);
-    testing::expect_identical(reference, compute_view_factors(*p.mesh, elements, *p.tracer, settings, seed));
+    testing::expect_identical(reference,
+                              compute_view_factors(*p.mesh, elements, *p.tracer, settings, seed));
   }
 }
 

@@ -25,7 +25,8 @@ constexpr double kElevation_deg = 40.0;
 // Ground 40 m x 40 m (x in [-20, 20], y in [-30, 10]) facing up; a 10 m x 10 m mirror in the
 // plane y = 0 facing south (-y), standing on it from x = -5 to 5.
 scene::Scene mirror_on_ground(materials::MaterialId mirror_material) {
-  scene::Surface ground = surface("ground", {{-20, -30, 0}, {20, -30, 0}, {20, 10, 0}, {-20, 10, 0}});
+  scene::Surface ground =
+      surface("ground", {{-20, -30, 0}, {20, -30, 0}, {20, 10, 0}, {-20, 10, 0}});
   ground.material = materials::MaterialCatalog::builtin().default_ground();
   scene::Surface mirror = surface("mirror", {{-5, 0, 0}, {5, 0, 0}, {5, 0, 10}, {-5, 0, 10}});
   mirror.material = mirror_material;
@@ -106,8 +107,8 @@ TEST(SpecularSun, AMirrorShowsTheGroundASecondSunOverItsImageStrip) {
 }
 
 TEST(SpecularSun, DiffuseSurfacesSendNothingOn) {
-  const auto p = testing::prepare(
-      mirror_on_ground(materials::MaterialCatalog::builtin().default_wall()));
+  const auto p =
+      testing::prepare(mirror_on_ground(materials::MaterialCatalog::builtin().default_wall()));
   const SamplePoints samples = make_sample_points(*p.mesh, p.elements, 4, 11);
   const std::vector<double> rho_s = specular_reflectances(p.elements);
   const SpecularSunReflection mirror(samples, p.elements, rho_s);

@@ -73,9 +73,9 @@ TEST_F(StreetCanyon, WallSeesTheOppositeWallAndTheSkyAsTheInfiniteCanyon) {
 
 TEST_F(StreetCanyon, ClosureHoldsExactlyAndEndLossesAreSmallInTheMiddle) {
   for (std::uint32_t e = 0; e < vf_->factors.element_count(); ++e) {
-    EXPECT_NEAR(vf_->sky.sky_view_factor[e] + vf_->factors.row_sum(e) +
-                    vf_->sky.beyond_domain_fraction[e],
-                1.0, 1e-12);
+    EXPECT_NEAR(
+        vf_->sky.sky_view_factor[e] + vf_->factors.row_sum(e) + vf_->sky.beyond_domain_fraction[e],
+        1.0, 1e-12);
   }
   for (const std::uint32_t e : middle(1)) EXPECT_LT(vf_->sky.beyond_domain_fraction[e], 0.01);
 }

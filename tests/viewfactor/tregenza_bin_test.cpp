@@ -28,8 +28,10 @@ TEST(TregenzaBin, EveryPatchCentreAndCornerMapsBackToItsPatch) {
     EXPECT_EQ(tregenza_patch_of(patch.direction), k);
     const double da = 0.01 * (patch.altitude_max_deg - patch.altitude_min_deg);
     const double dz = 0.01 * (patch.azimuth_max_deg - patch.azimuth_min_deg);
-    EXPECT_EQ(tregenza_patch_of(direction(patch.altitude_min_deg + da, patch.azimuth_min_deg + dz)), k);
-    EXPECT_EQ(tregenza_patch_of(direction(patch.altitude_max_deg - da, patch.azimuth_max_deg - dz)), k);
+    EXPECT_EQ(tregenza_patch_of(direction(patch.altitude_min_deg + da, patch.azimuth_min_deg + dz)),
+              k);
+    EXPECT_EQ(tregenza_patch_of(direction(patch.altitude_max_deg - da, patch.azimuth_max_deg - dz)),
+              k);
   }
 }
 
@@ -79,10 +81,10 @@ TEST(TregenzaBin, RayPatchEqualsExactPatchAtAndAroundEveryPatchEdge) {
 
 TEST(TregenzaBin, RayPatchEqualsExactPatchOnAxesAndSignedZeros) {
   const std::vector<Vec3> directions{
-      {0, 0, 1},         {0.0, -0.0, 1},  {-0.0, 0.0, 1},  {1, 0, 1e-3},  {-1, 0, 1e-3},
-      {0, 1, 1e-3},      {0, -1, 1e-3},   {-0.0, 1, 0.5},  {-0.0, -1, 0.5}, {0.0, -1, 0.5},
-      {1, -0.0, 0.5},    {-1, -0.0, 0.5}, {1, 1, 1},       {-1, 1, 1},    {1, -1, 1},
-      {-1, -1, 1},       {1e-300, 1, 1},  {1e-300, 0, 1}};
+      {0, 0, 1},      {0.0, -0.0, 1},  {-0.0, 0.0, 1}, {1, 0, 1e-3},    {-1, 0, 1e-3},
+      {0, 1, 1e-3},   {0, -1, 1e-3},   {-0.0, 1, 0.5}, {-0.0, -1, 0.5}, {0.0, -1, 0.5},
+      {1, -0.0, 0.5}, {-1, -0.0, 0.5}, {1, 1, 1},      {-1, 1, 1},      {1, -1, 1},
+      {-1, -1, 1},    {1e-300, 1, 1},  {1e-300, 0, 1}};
   for (const Vec3& d : directions) {
     expect_ray_patch_exact(d);
     expect_ray_patch_exact(normalize(d));

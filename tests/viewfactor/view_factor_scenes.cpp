@@ -46,8 +46,7 @@ scene::Scene perpendicular_unit_squares(double patch_size_m) {
                   patch_size_m);
 }
 
-scene::Scene street_canyon(double width_m, double height_m, double length_m,
-                           double patch_size_m) {
+scene::Scene street_canyon(double width_m, double height_m, double length_m, double patch_size_m) {
   const double w = width_m;
   const double h = height_m;
   const double l = length_m;

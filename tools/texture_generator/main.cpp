@@ -54,13 +54,16 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (out.empty() && surfaces_out.empty()) {
-      throw InputError("--out (the building_types folder to write) or --surfaces-out (the "
-                       "surface_textures folder) is required");
+      throw InputError(
+          "--out (the building_types folder to write) or --surfaces-out (the "
+          "surface_textures folder) is required");
     }
     if (!surfaces_out.empty()) {
       for (const SurfaceTextureRecipe& recipe : shipped_surface_recipes()) {
         write_surface_texture(recipe, surfaces_out);
-        std::cout << "wrote " << (std::filesystem::path(surfaces_out) / (recipe.material + ".png")).string() << "\n";
+        std::cout << "wrote "
+                  << (std::filesystem::path(surfaces_out) / (recipe.material + ".png")).string()
+                  << "\n";
       }
       if (out.empty()) return 0;
     }

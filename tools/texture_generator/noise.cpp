@@ -38,22 +38,14 @@ Cell cell_of(Vec2 tile_uv, int cells_x, int cells_y) {
 double gradient_dot(int i, int j, std::uint32_t seed, double dx, double dy) {
   constexpr double kDiagonal = 0.70710678118654752;
   switch (hash_lattice(i, j, seed) & 7U) {
-    case 0:
-      return dx;
-    case 1:
-      return -dx;
-    case 2:
-      return dy;
-    case 3:
-      return -dy;
-    case 4:
-      return kDiagonal * (dx + dy);
-    case 5:
-      return kDiagonal * (dx - dy);
-    case 6:
-      return kDiagonal * (-dx + dy);
-    default:
-      return kDiagonal * (-dx - dy);
+    case 0: return dx;
+    case 1: return -dx;
+    case 2: return dy;
+    case 3: return -dy;
+    case 4: return kDiagonal * (dx + dy);
+    case 5: return kDiagonal * (dx - dy);
+    case 6: return kDiagonal * (-dx + dy);
+    default: return kDiagonal * (-dx - dy);
   }
 }
 

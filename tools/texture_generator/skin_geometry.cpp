@@ -47,5 +47,4 @@ double dots(Vec2 wall_m, int cells, double density, double radius_m, std::uint32
   return 1.0 - smoothstep(0.6 * r, r, d);
 }
 
-
 }  // namespace urbanray::texture_generator

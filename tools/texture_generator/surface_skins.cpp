@@ -48,13 +48,15 @@ WallSkin gravel_surface(std::uint32_t seed) {
     // Stones: a dense grid of rounded cells, each its own tone, the grid wandering by about a
     // stone (domain warp, Ebert et al., Texturing and Modeling, ch. 2) so it reads as loose.
     const Vec2 t = tile_uv(m);
-    const Vec2 warp{0.02 * gradient_noise(t, {24, 24, 2, seed + 7}), 0.02 * gradient_noise(t, {24, 24, 2, seed + 8})};
+    const Vec2 warp{0.02 * gradient_noise(t, {24, 24, 2, seed + 7}),
+                    0.02 * gradient_noise(t, {24, 24, 2, seed + 8})};
     const GridCell cell = grid_cell(m + warp, 80, 80, 0.5);
     const std::uint32_t h = hash_lattice(cell.column, cell.row, seed);
     const Vec2 centred = cell.offset_m - cell.size_m * 0.5;
     const double r = 0.5 * cell.size_m.x * (0.55 + 0.4 * unit_interval(hash32(h)));
     const double d = rounded_box_distance(centred, {r, r}, 0.6 * r);
-    const Colour stone = mix(rgb255(128, 124, 118), rgb255(176, 166, 150), unit_interval(hash32(h ^ 0x9e37U)));
+    const Colour stone =
+        mix(rgb255(128, 124, 118), rgb255(176, 166, 150), unit_interval(hash32(h ^ 0x9e37U)));
     const double tone = 0.8 + 0.4 * unit_interval(hash32(h ^ 0x51edU));
     if (d > 0.0) return rgb255(60, 56, 52) * (1.0 - 0.2 * smoothstep(0.0, 0.003, d));
     return stone * (tone * (1.0 - 0.25 * smoothstep(-r, 0.0, d)));
@@ -78,7 +80,8 @@ WallSkin tar_paper_surface(std::uint32_t seed) {
     // 1 m rolls: two per tile, laid along u, the upper one lapping the lower by 8 cm.
     const GridCell roll = grid_cell(m, 1, 2, 0.0);
     const double granules = 0.8 + 0.4 * value_noise(t, {220, 220, 2, seed});
-    const double roll_tone = 1.0 + 0.06 * (2.0 * unit_interval(hash_lattice(0, roll.row, seed + 1)) - 1.0);
+    const double roll_tone =
+        1.0 + 0.06 * (2.0 * unit_interval(hash_lattice(0, roll.row, seed + 1)) - 1.0);
     Colour colour = rgb255(70, 70, 74) * (granules * roll_tone);
     const double from_lap = roll.offset_m.y;
     if (from_lap < 0.08) colour = colour * (0.8 + 0.2 * smoothstep(0.0, 0.08, from_lap));
@@ -124,8 +127,10 @@ WallSkin metal_roof_surface(std::uint32_t seed) {
     const GridCell pan = grid_cell(m, 4, 1, 0.0);
     const double x = pan.offset_m.x;
     Colour colour = rgb255(150, 156, 160) * (1.0 + 0.04 * gradient_noise(t, {3, 30, 2, seed}));
-    if (x < 0.0125) colour = colour * 1.18;
-    else if (x < 0.025) colour = colour * 0.7;
+    if (x < 0.0125)
+      colour = colour * 1.18;
+    else if (x < 0.025)
+      colour = colour * 0.7;
     return colour;
   };
 }

@@ -35,7 +35,9 @@ std::vector<SurfaceTextureRecipe> make_surface_recipes() {
       {"tar_paper", "mineral-surfaced roofing felt in 1 m rolls", tar_paper_surface(111)},
   };
   std::sort(recipes.begin(), recipes.end(),
-            [](const SurfaceTextureRecipe& a, const SurfaceTextureRecipe& b) { return a.material < b.material; });
+            [](const SurfaceTextureRecipe& a, const SurfaceTextureRecipe& b) {
+              return a.material < b.material;
+            });
   return recipes;
 }
 
@@ -50,7 +52,8 @@ materials::Image draw_surface_texture(const SurfaceTextureRecipe& recipe) {
   return draw_tile(recipe.skin, kSurfaceSizePixels);
 }
 
-void write_surface_texture(const SurfaceTextureRecipe& recipe, const std::filesystem::path& folder) {
+void write_surface_texture(const SurfaceTextureRecipe& recipe,
+                           const std::filesystem::path& folder) {
   std::filesystem::create_directories(folder);
   draw_surface_texture(recipe).write_png(folder / (recipe.material + ".png"));
 }

@@ -86,11 +86,9 @@ Colour frame_colour(const WindowDesign& d, const WindowPoint& point, Vec2 p) {
       const double rings = 0.5 + 0.5 * std::sin(18.0 * g);
       return d.frame_colour * (0.8 + 0.25 * rings);
     }
-    case FrameLook::metal:
-      return d.frame_colour * (0.96 + 0.08 * t.y) * bevel(d, p);
+    case FrameLook::metal: return d.frame_colour * (0.96 + 0.08 * t.y) * bevel(d, p);
     case FrameLook::painted:
-    default:
-      return d.frame_colour * (0.97 + 0.03 * value_noise(t, {32, 32, 2, d.seed + 3}));
+    default: return d.frame_colour * (0.97 + 0.03 * value_noise(t, {32, 32, 2, d.seed + 3}));
   }
 }
 
@@ -127,15 +125,11 @@ Colour spandrel_colour(const WindowDesign& d, Vec2 p) {
 
 materials::Rgb8 window_map_colour(WindowPart part) {
   switch (part) {
-    case WindowPart::glass:
-      return {255, 0, 0};
-    case WindowPart::frame:
-      return {0, 0, 0};
-    case WindowPart::spandrel:
-      return {0, 0, 255};
+    case WindowPart::glass: return {255, 0, 0};
+    case WindowPart::frame: return {0, 0, 0};
+    case WindowPart::spandrel: return {0, 0, 255};
     case WindowPart::wall:
-    default:
-      return {255, 255, 255};
+    default: return {255, 255, 255};
   }
 }
 
@@ -144,13 +138,10 @@ WindowPoint window_point(const WindowDesign& d, Vec2 p) {
            "a window design has a size and at least one pane");
   if (p.y < d.wall_fraction * d.height_m) return {WindowPart::wall, false, 0};
   switch (d.shape) {
-    case WindowShape::round:
-      return round_point(d, p);
-    case WindowShape::arched:
-      return arched_point(d, p);
+    case WindowShape::round: return round_point(d, p);
+    case WindowShape::arched: return arched_point(d, p);
     case WindowShape::rectangle:
-    default:
-      break;
+    default: break;
   }
   if (d.shutter_m > 0.0 && (p.x < d.shutter_m || p.x >= d.width_m - d.shutter_m)) {
     return {WindowPart::frame, true, 0};
@@ -174,12 +165,9 @@ WindowPoint window_point(const WindowDesign& d, Vec2 p) {
 Colour window_colour(const WindowDesign& d, const WallSkin& wall, Vec2 p) {
   const WindowPoint point = window_point(d, p);
   switch (point.part) {
-    case WindowPart::glass:
-      return glass_colour(d, point, p);
-    case WindowPart::spandrel:
-      return spandrel_colour(d, p);
-    case WindowPart::wall:
-      return wall(p);
+    case WindowPart::glass: return glass_colour(d, point, p);
+    case WindowPart::spandrel: return spandrel_colour(d, p);
+    case WindowPart::wall: return wall(p);
     case WindowPart::frame:
     default:
       if (d.shutter_m > 0.0 && (p.x < d.shutter_m || p.x >= d.width_m - d.shutter_m)) {
