@@ -5,6 +5,8 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
+  # scripts/check-module-dependencies.py (a CTest test) and the other Python scripts
+  python3
   libembree-dev libtbb-dev libpugixml-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   libpng-dev

@@ -10,6 +10,6 @@ urbanray_module(mesh
     mesh.cpp
     element.cpp
     merged_primitives.cpp
-  PUBLIC_DEPS urbanray::core urbanray::materials
+  PUBLIC_DEPS urbanray::core urbanray::materials urbanray::scene
   PRIVATE_DEPS TBB::tbb
 )

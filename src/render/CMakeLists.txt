@@ -15,6 +15,6 @@ urbanray_module(render
     camera_samples.cpp
     renderer.cpp
     render_mode.cpp
-  PUBLIC_DEPS urbanray::core urbanray::materials urbanray::mesh urbanray::rt urbanray::sky
+  PUBLIC_DEPS urbanray::core urbanray::materials urbanray::mesh urbanray::rt
   PRIVATE_DEPS TBB::tbb
 )

@@ -15,6 +15,6 @@ urbanray_module(viewer
     viewer_session.cpp
     screenshot_path.cpp
     viewer_window.cpp
-  PUBLIC_DEPS urbanray::render urbanray::mesh urbanray::core
+  PUBLIC_DEPS urbanray::render urbanray::mesh urbanray::materials urbanray::core
   PRIVATE_DEPS glfw OpenGL::GL
 )

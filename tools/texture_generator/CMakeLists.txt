@@ -10,5 +10,6 @@ target_link_libraries(urbanray_texture_generator PUBLIC urbanray::materials urba
 urbanray_target_settings(urbanray_texture_generator)
 
 add_executable(urbanray_make_textures main.cpp)
-target_link_libraries(urbanray_make_textures PRIVATE urbanray::texture_generator CLI11::CLI11)
+target_link_libraries(urbanray_make_textures PRIVATE urbanray::texture_generator urbanray::core
+                      CLI11::CLI11)
 urbanray_target_settings(urbanray_make_textures)
