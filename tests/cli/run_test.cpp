@@ -15,14 +15,16 @@
 
 #include "cli_runner.h"
 #include "csv_table.h"
+#include "support/third_party_data.h"
 
 namespace {
 
 using namespace urbanray::cli_test;
 
 const std::string kCanyon = URBANRAY_EXAMPLES_DIR "/gothenburg-canyon/scene.xml";
-const std::string kGothenburgEpw =
-    URBANRAY_SHARED_DATA_DIR "/weather/SWE_VG_Gothenburg-Landvetter.AP.025260_TMYx.2007-2021.epw";
+// A third-party weather file (support/third_party_data.h).
+constexpr const char* kGothenburgEpw =
+    "weather/SWE_VG_Gothenburg-Landvetter.AP.025260_TMYx.2007-2021.epw";
 // Fewer rays than the defaults keep the suite fast (also under the sanitizers); the checks
 // below hold with margins far above the Monte Carlo error of these counts.
 const std::string kQuick = " --sample-grid 2 --rays-per-point 32 --sensor-rays 1024";
@@ -161,10 +163,10 @@ TEST_F(Run, GothenburgCanyonShowsTheSunAndTheNight) {
 }
 
 TEST_F(Run, GothenburgCanyonWithTheGothenburgEpw) {
-  ASSERT_TRUE(fs::exists(kGothenburgEpw)) << "the Gothenburg EPW is missing: " << kGothenburgEpw;
+  UR_REQUIRE_THIRD_PARTY_DATA(epw, kGothenburgEpw);
   const auto out = dir_ / "canyon-epw";
-  const auto result = run_urbanray("run " + kCanyon + " --out " + out.string() + kQuick +
-                                   " --epw " + kGothenburgEpw);
+  const auto result =
+      run_urbanray("run " + kCanyon + " --out " + out.string() + kQuick + " --epw " + epw.string());
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
   EXPECT_LT(summary.at("max_energy_residual_W_m2").get<double>(), 0.01);

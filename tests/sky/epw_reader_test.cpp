@@ -1,4 +1,4 @@
-// EPW reading: the two shared real files end to end (values hand-checked against the files'
+// EPW reading: the two third-party real files end to end (values hand-checked against the files'
 // first and last rows), missing codes, LF and CRLF, quoted commas, every error with its
 // file:line:column, and the lookups of weather_series.h on a typical year.
 #include <gtest/gtest.h>
@@ -12,23 +12,17 @@
 #include "core/input_error.h"
 #include "sky/epw_reader.h"
 #include "sky/weather_series.h"
+#include "support/third_party_data.h"
 
 namespace urbanray::sky {
 namespace {
 
-const std::filesystem::path kShared = URBANRAY_SHARED_DATA_DIR;
 const std::filesystem::path kFixtures = std::filesystem::path(URBANRAY_TEST_DATA_DIR) / "sky";
 
-std::filesystem::path gothenburg() {
-  return kShared / "weather/SWE_VG_Gothenburg-Landvetter.AP.025260_TMYx.2007-2021.epw";
-}
-std::filesystem::path golden() { return kShared / "weather/USA_CO_Golden-NREL.724666_TMY3.epw"; }
-
-// Reads a shared file; fails (not skips) naming the path when it is absent.
-WeatherSeries read_shared(const std::filesystem::path& path) {
-  EXPECT_TRUE(std::filesystem::exists(path)) << "shared data file missing: " << path;
-  return read_epw(path);
-}
+// The third-party weather files (support/third_party_data.h).
+constexpr const char* kGothenburgEpw =
+    "weather/SWE_VG_Gothenburg-Landvetter.AP.025260_TMYx.2007-2021.epw";
+constexpr const char* kGoldenEpw = "weather/USA_CO_Golden-NREL.724666_TMY3.epw";
 
 using testing::fails_with;
 
@@ -38,8 +32,9 @@ using testing::fails_with;
 }
 
 TEST(EpwReader, GothenburgEndToEnd) {
-  const WeatherSeries series = read_shared(gothenburg());
-  EXPECT_EQ(series.source, gothenburg().string());
+  UR_REQUIRE_THIRD_PARTY_DATA(gothenburg, kGothenburgEpw);
+  const WeatherSeries series = read_epw(gothenburg);
+  EXPECT_EQ(series.source, gothenburg.string());
   ASSERT_EQ(series.records.size(), 8760u);
   EXPECT_EQ(series.site.name, "Gothenburg-Landvetter.AP");
   EXPECT_DOUBLE_EQ(*series.site.latitude_deg, 57.663);
@@ -92,8 +87,9 @@ TEST(EpwReader, GothenburgEndToEnd) {
 }
 
 TEST(EpwReader, GothenburgQuotedCommasInComments) {
+  UR_REQUIRE_THIRD_PARTY_DATA(gothenburg, kGothenburgEpw);
   // COMMENTS 1 is one quoted field holding 12 commas; it must come back whole, unquoted.
-  const WeatherSeries series = read_shared(gothenburg());
+  const WeatherSeries series = read_epw(gothenburg);
   ASSERT_EQ(series.comments.size(), 2u);
   EXPECT_EQ(series.comments[0],
             "NCEI ISD/ERA5 - #years=[15] Period of Record=2007-2021; Jan=2017; Feb=2016; "
@@ -102,7 +98,8 @@ TEST(EpwReader, GothenburgQuotedCommasInComments) {
 }
 
 TEST(EpwReader, GoldenEndToEndWithCrlf) {
-  const WeatherSeries series = read_shared(golden());
+  UR_REQUIRE_THIRD_PARTY_DATA(golden, kGoldenEpw);
+  const WeatherSeries series = read_epw(golden);
   ASSERT_EQ(series.records.size(), 8760u);
   EXPECT_EQ(series.site.name, "Denver Centennial  Golden   Nr");
   EXPECT_DOUBLE_EQ(*series.site.latitude_deg, 39.74);
@@ -150,8 +147,9 @@ TEST(EpwReader, GoldenEndToEndWithCrlf) {
 }
 
 TEST(EpwReader, EveryHourOfTheTypicalYearOnce) {
+  UR_REQUIRE_THIRD_PARTY_DATA(golden, kGoldenEpw);
   // A typical year holds each hour of a 365-day year exactly once, in order.
-  const WeatherSeries series = read_shared(golden());
+  const WeatherSeries series = read_epw(golden);
   std::size_t i = 0;
   for (int month = 1; month <= 12; ++month) {
     const int days = month == 2                                                ? 28
@@ -260,8 +258,9 @@ TEST(EpwReaderErrors, Header) {
 // Lookups (weather_series.h) on a typical year whose months come from different years.
 
 TEST(WeatherLookup, TypicalYearIgnoresTheRowsYears) {
+  UR_REQUIRE_THIRD_PARTY_DATA(gothenburg, kGothenburgEpw);
   // Gothenburg's COMMENTS 1: Jan=2017, Feb=2016, Aug=2007.
-  const WeatherSeries series = read_shared(gothenburg());
+  const WeatherSeries series = read_epw(gothenburg);
   const WeatherRecord* january = find_record(series, 1, 31, 24);
   const WeatherRecord* february = find_record(series, 2, 1, 1);
   const WeatherRecord* august = find_record(series, 8, 15, 13);
@@ -279,7 +278,8 @@ TEST(WeatherLookup, TypicalYearIgnoresTheRowsYears) {
 }
 
 TEST(WeatherLookup, HalfHourInterpolatesStateAndHoldsRadiation) {
-  const WeatherSeries series = read_shared(gothenburg());
+  UR_REQUIRE_THIRD_PARTY_DATA(gothenburg, kGothenburgEpw);
+  const WeatherSeries series = read_epw(gothenburg);
   // 12:30 on August 15 lies in hour 13, (12, 13]. Hour 12 ends at 16.0 C, RH 100 %, 7.7 m/s;
   // hour 13 at 17.0 C, RH 94 %, 7.2 m/s, pressure 99487 -> 99493 Pa; GHI 118, DNI 18, DHI 105.
   const auto at = weather_at(series, 8, 15, 12.5);
@@ -304,9 +304,10 @@ TEST(WeatherLookup, HalfHourInterpolatesStateAndHoldsRadiation) {
 }
 
 TEST(WeatherLookup, InterpolationAcrossMonthsFromDifferentYears) {
+  UR_REQUIRE_THIRD_PARTY_DATA(gothenburg, kGothenburgEpw);
   // 00:30 on February 1 (2016's row) interpolates from 24:00 on January 31 (2017's row):
   // 0.4 C -> 0.6 C, 245 deg -> 272 deg, 3.8 -> 3.5 m/s.
-  const WeatherSeries series = read_shared(gothenburg());
+  const WeatherSeries series = read_epw(gothenburg);
   const auto at = weather_at(series, 2, 1, 0.5);
   ASSERT_TRUE(at);
   EXPECT_EQ(at->year, 2016);

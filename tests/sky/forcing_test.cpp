@@ -12,14 +12,15 @@
 #include "sky/sky_longwave.h"
 #include "sky/solar_position.h"
 #include "sky/weather_series.h"
+#include "support/third_party_data.h"
 
 namespace urbanray::sky {
 namespace {
 
-const std::filesystem::path kGolden =
-    std::filesystem::path(URBANRAY_SHARED_DATA_DIR) / "weather/USA_CO_Golden-NREL.724666_TMY3.epw";
-const std::filesystem::path kMetFile = std::filesystem::path(URBANRAY_SHARED_DATA_DIR) /
-                                       "measurements/gothenburg/gustav_adolfs/MetFile_20060726.txt";
+// Third-party weather files (support/third_party_data.h).
+constexpr const char* kGoldenEpw = "weather/USA_CO_Golden-NREL.724666_TMY3.epw";
+constexpr const char* kGothenburgMetFile =
+    "measurements/gothenburg/gustav_adolfs/MetFile_20060726.txt";
 constexpr double kPi = 3.14159265358979323846;
 
 const Site kGoldenSite{39.74, -105.18, -7.0, 1829.0};
@@ -35,7 +36,7 @@ SimulationPeriod period(const std::string& start, const std::string& end, double
 }
 
 WeatherSource file_source(WeatherSourceKind kind, const std::filesystem::path& path) {
-  EXPECT_TRUE(std::filesystem::exists(path)) << "shared data file missing: " << path;
+  EXPECT_TRUE(std::filesystem::exists(path)) << "weather file missing: " << path;
   WeatherSource source;
   source.kind = kind;
   source.file = path;
@@ -90,8 +91,9 @@ TEST(Forcing, ClearSkyFollowsTheSunAndTheTemperatureCycle) {
 }
 
 TEST(Forcing, EpwStepsTakeTheirHourAndTheSunAtItsMiddle) {
-  const WeatherSource source = file_source(WeatherSourceKind::epw, kGolden);
-  const WeatherSeries series = read_epw(kGolden);
+  UR_REQUIRE_THIRD_PARTY_DATA(golden, kGoldenEpw);
+  const WeatherSource source = file_source(WeatherSourceKind::epw, golden);
+  const WeatherSeries series = read_epw(golden);
   const auto steps =
       compute_forcing(kGoldenSite, period("2003-10-17T00:00", "2003-10-17T23:00", 60, -7), source);
   ASSERT_EQ(steps.size(), 24u);
@@ -114,8 +116,9 @@ TEST(Forcing, EpwStepsTakeTheirHourAndTheSunAtItsMiddle) {
 }
 
 TEST(Forcing, ShortStepsHoldRadiationInterpolateTemperatureAndUseTheStepsSun) {
-  const WeatherSource source = file_source(WeatherSourceKind::epw, kGolden);
-  const WeatherSeries series = read_epw(kGolden);
+  UR_REQUIRE_THIRD_PARTY_DATA(golden, kGoldenEpw);
+  const WeatherSource source = file_source(WeatherSourceKind::epw, golden);
+  const WeatherSeries series = read_epw(golden);
   const auto steps =
       compute_forcing(kGoldenSite, period("2003-07-15T11:00", "2003-07-15T12:00", 30, -7), source);
   ASSERT_EQ(steps.size(), 3u);
@@ -129,7 +132,8 @@ TEST(Forcing, ShortStepsHoldRadiationInterpolateTemperatureAndUseTheStepsSun) {
 }
 
 TEST(Forcing, FileThatDoesNotCoverThePeriodIsAnError) {
-  const WeatherSource source = file_source(WeatherSourceKind::umep, kMetFile);
+  UR_REQUIRE_THIRD_PARTY_DATA(met_file, kGothenburgMetFile);
+  const WeatherSource source = file_source(WeatherSourceKind::umep, met_file);
   // The file holds 2006-07-26 01:00 .. 2006-07-27 00:00 (hours 1-24 of July 26).
   EXPECT_NO_THROW(compute_forcing(kGothenburgSite,
                                   period("2006-07-26T01:00", "2006-07-27T00:00", 60, 1), source));
@@ -145,7 +149,8 @@ TEST(Forcing, FileThatDoesNotCoverThePeriodIsAnError) {
 }
 
 TEST(Forcing, FarAwayWeatherIsAWarningAndAnotherTimeZoneAnError) {
-  const WeatherSource source = file_source(WeatherSourceKind::epw, kGolden);
+  UR_REQUIRE_THIRD_PARTY_DATA(golden, kGoldenEpw);
+  const WeatherSource source = file_source(WeatherSourceKind::epw, golden);
   std::vector<std::string> warnings;
   const Site near_golden{41.0, -105.18, -7.0, 1829.0};
   compute_forcing(near_golden, period("2003-07-15T12:00", "2003-07-15T12:00", 60, -7), source,

@@ -1,4 +1,4 @@
-// UMEP met files: a shared Gothenburg file end to end, the hour and direct-normal decisions
+// UMEP met files: a third-party Gothenburg file end to end, the hour and direct-normal decisions
 // checked against the sun, a fixture of our own (leap day, missing codes, kPa), every error.
 #include <gtest/gtest.h>
 
@@ -13,20 +13,17 @@
 #include "core/input_error.h"
 #include "sky/umep_met_reader.h"
 #include "sky/weather_series.h"
+#include "support/third_party_data.h"
 
 namespace urbanray::sky {
 namespace {
 
-const std::filesystem::path kShared = URBANRAY_SHARED_DATA_DIR;
 const std::filesystem::path kFixtures = std::filesystem::path(URBANRAY_TEST_DATA_DIR) / "sky";
 
-std::filesystem::path met_file(const std::string& date) {
-  return kShared / "measurements/gothenburg/gustav_adolfs" / ("MetFile_" + date + ".txt");
-}
-
-WeatherSeries read_shared(const std::filesystem::path& path) {
-  EXPECT_TRUE(std::filesystem::exists(path)) << "shared data file missing: " << path;
-  return read_umep_met(path, 1.0);
+// A UMEP met file of Gustav Adolfs torg, relative to the third-party data folder
+// (support/third_party_data.h).
+std::string met_file(const std::string& date) {
+  return "measurements/gothenburg/gustav_adolfs/MetFile_" + date + ".txt";
 }
 
 ::testing::AssertionResult umep_fails(const std::string& fixture, int line, int column,
@@ -35,8 +32,8 @@ WeatherSeries read_shared(const std::filesystem::path& path) {
 }
 
 TEST(UmepMetReader, GothenburgJuly26EndToEnd) {
-  const auto path = met_file("20060726");
-  const WeatherSeries series = read_shared(path);
+  UR_REQUIRE_THIRD_PARTY_DATA(path, met_file("20060726"));
+  const WeatherSeries series = read_umep_met(path, 1.0);
   EXPECT_EQ(series.source, path.string());
   ASSERT_EQ(series.records.size(), 24u);
   EXPECT_DOUBLE_EQ(*series.site.utc_offset_h, 1.0);
@@ -108,11 +105,15 @@ TEST(UmepMetReader, DirectIsNormalAndTheSunIsAtTheHoursMiddle) {
   // one-decimal values.
   const int days[] = {284, 207, 213};
   const char* dates[] = {"20051011", "20060726", "20060801"};
+  UR_REQUIRE_THIRD_PARTY_DATA(october_11, met_file(dates[0]));
+  UR_REQUIRE_THIRD_PARTY_DATA(july_26, met_file(dates[1]));
+  UR_REQUIRE_THIRD_PARTY_DATA(august_1, met_file(dates[2]));
+  const std::filesystem::path paths[] = {october_11, july_26, august_1};
   int sunny_rows = 0;
   double squares_middle = 0;
   double squares_other[3] = {0, 0, 0};
   for (int f = 0; f < 3; ++f) {
-    const WeatherSeries series = read_shared(met_file(dates[f]));
+    const WeatherSeries series = read_umep_met(paths[f], 1.0);
     for (const WeatherRecord& r : series.records) {
       if (*r.direct_normal_W_m2 < 50) continue;
       ++sunny_rows;

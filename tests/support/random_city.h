@@ -1,5 +1,5 @@
 // Random cities of box buildings, the test and benchmark scenes of the ray tracers (and the
-// city of ../shared/reference/embree-ceiling.md).
+// city of docs/ray-tracing.md).
 #pragma once
 
 #include <cstddef>
