@@ -22,7 +22,7 @@ if(URBANRAY_WITH_EMBREE)
   find_package(embree 3 REQUIRED)
 endif()
 
-# Modules, in pipeline order (DESIGN.md): each is one library target.
+# Modules, in pipeline order (docs/architecture.md): each is one library target.
 add_subdirectory(src/core)
 add_subdirectory(src/materials)
 add_subdirectory(src/sky)

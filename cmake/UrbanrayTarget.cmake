@@ -17,7 +17,7 @@ function(urbanray_target_settings target)
   endif()
 endfunction()
 
-# urbanray_module(NAME SOURCES... DEPS...): one library per DESIGN.md module, headers beside
+# urbanray_module(NAME SOURCES... DEPS...): one library per module of docs/architecture.md, headers beside
 # sources, included as "module/header.h" from src/.
 function(urbanray_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})

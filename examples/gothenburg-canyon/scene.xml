@@ -5,7 +5,8 @@
      width of 10 m is chosen too, since the ratios are what the case prescribes.
      Three days of summer, 2003-07-30 to 2003-08-01, in local standard time (UTC+1), under the
      synthetic clear sky, so the example runs anywhere. For real weather run
-       urbanray run scene.xml --out DIR --epw ../shared/data/weather/SWE_VG_Gothenburg-Landvetter.AP.025260_TMYx.2007-2021.epw
+       urbanray run scene.xml --out DIR --epw path/to/SWE_VG_Gothenburg-Landvetter.AP.025260_TMYx.2007-2021.epw
+     (the Gothenburg-Landvetter TMYx file of climate.onebuilding.org)
      or change <weather> to <weather epw="path/to/file.epw"/>. Format: docs/scene-format.md. -->
 <scene version="1" name="gothenburg-canyon">
   <location latitude_deg="57.70" longitude_deg="12.00" utc_offset_h="1" elevation_m="10"/>

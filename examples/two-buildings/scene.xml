@@ -6,7 +6,7 @@
   <location latitude_deg="57.70" longitude_deg="11.97" utc_offset_h="1" elevation_m="12"/>
   <settings patch_size_m="1.0" seed="1"/>
   <!-- A summer day in local standard time (UTC+1), under the synthetic clear sky; point
-       <weather epw="..."/> at a file such as ../shared/data/weather/*.epw for real weather. -->
+       <weather epw="..."/> at an EPW file (e.g. from climate.onebuilding.org) for real weather. -->
   <time start="2021-07-30T00:00" end="2021-07-30T23:00" step_min="60"/>
   <weather clear_sky="true"/>
   <!-- Reaches 20 m past the buildings to the west, east and north and 25 m to the south. -->

@@ -1,4 +1,4 @@
-// Face layouts: what a face is made of at each point of its (u, v) coordinates (DESIGN.md,
+// Face layouts: what a face is made of at each point of its (u, v) coordinates (docs/architecture.md,
 // "Layout"). The one source of truth for materials finer than the patch: the physics (sample
 // points, ray hits, element area fractions) and the renderer both call FaceLayout::at.
 //

@@ -1,4 +1,4 @@
-// Elements: the unit every physical field lives on (DESIGN.md: patch x material). A patch is
+// Elements: the unit every physical field lives on (docs/architecture.md: patch x material). A patch is
 // split into one or more elements; with material detail off (the thesis' default) each patch
 // is exactly one element of the face's base material. With material detail on (the thesis'
 // -atex), a patch splits into one element per material its face layout (materials/

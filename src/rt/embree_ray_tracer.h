@@ -1,6 +1,6 @@
 // The Embree 3 backend (the default on the CPU): one quad geometry over the mesh, traced in
 // packets of 16 rays, blocks of packets in parallel with TBB. See
-// ../shared/reference/embree-ceiling.md for why quads, packets of 16 and MEDIUM quality.
+// docs/ray-tracing.md for why quads, packets of 16 and MEDIUM quality.
 //
 // Without RTC_SCENE_FLAG_ROBUST (20-30% slower on these scenes), Embree's float
 // Moller-Trumbore quad test is not watertight: a ray through a vertex or edge shared by

@@ -1,5 +1,5 @@
 // A model is one step of a simulation (view factors, shortwave, longwave, energy balance,
-// outputs): DESIGN.md's "adding a physical process means adding a model, not editing the
+// outputs): docs/architecture.md's "adding a physical process means adding a model, not editing the
 // others". A simulation calls, in the order the models were added:
 //   setup(sim)       once, every model: register fields, read the geometry, allocate
 //   initialise(sim)  once, every model, after every setup: initial values

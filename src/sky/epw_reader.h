@@ -1,5 +1,5 @@
 // EnergyPlus weather files (EPW): EnergyPlus Auxiliary Programs, "Weather Converter Program"
-// / "EnergyPlus Weather File (EPW) Data Dictionary". ../shared/data/README.md summarises the
+// / "EnergyPlus Weather File (EPW) Data Dictionary"; docs/weather.md summarises the
 // format.
 #pragma once
 
