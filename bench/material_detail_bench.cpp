@@ -170,8 +170,8 @@ void BM_MaterialDetail_Radiation(benchmark::State& state) {
       .trace(*city().tracer, sun, per_dni);
   const double ground_albedo = materials::material_properties(city().scene.ground->material).albedo;
   const radiation::ShortwaveSky sky = radiation::shortwave_sky(
-      noon(), radiation::DiffuseSkyModel::perez,
-      radiation::TregenzaSkyQuadrature(sky::tregenza_patches()), ground_albedo);
+      noon(), DiffuseSky::perez, radiation::TregenzaSkyQuadrature(sky::tregenza_patches()),
+      ground_albedo);
   const radiation::LongwaveSky longwave_sky = radiation::longwave_sky(
       noon(), materials::material_properties(city().scene.ground->material).emissivity);
   radiation::ShortwaveSolver shortwave(p.surfaces, p.view_factors.sky, p.view_factors.factors);

@@ -200,10 +200,9 @@ std::unique_ptr<PhysicsCity> build_city(long element_target) {
 
   // Step 3: the skies of the step (per step and independent of the element count).
   const materials::MaterialId ground = city->scene.ground->material;
-  city->shortwave_sky =
-      radiation::shortwave_sky(forcing, radiation::DiffuseSkyModel::perez,
-                               radiation::TregenzaSkyQuadrature(sky::tregenza_patches()),
-                               materials::material_properties(ground).albedo);
+  city->shortwave_sky = radiation::shortwave_sky(
+      forcing, DiffuseSky::perez, radiation::TregenzaSkyQuadrature(sky::tregenza_patches()),
+      materials::material_properties(ground).albedo);
   city->longwave_sky =
       radiation::longwave_sky(forcing, materials::material_properties(ground).emissivity);
 
@@ -393,7 +392,7 @@ void BM_ShortwaveSky_Perez(benchmark::State& state) {
   const radiation::TregenzaSkyQuadrature quadrature(sky::tregenza_patches());
   for (auto _ : state) {
     radiation::ShortwaveSky sky =
-        radiation::shortwave_sky(forcing, radiation::DiffuseSkyModel::perez, quadrature, 0.12);
+        radiation::shortwave_sky(forcing, DiffuseSky::perez, quadrature, 0.12);
     benchmark::DoNotOptimize(sky.patch_radiance_W_m2_sr.data());
   }
 }

@@ -100,23 +100,22 @@ struct City {
 
 // Every building gets a shipped type, equal shares, drawn at random (seeded).
 void assign_types(scene::Scene& scene) {
-  const materials::BuildingTypeRegistry& types = materials::BuildingTypeRegistry::standard();
+  const materials::BuildingTypeRegistry& registry = materials::BuildingTypeRegistry::standard();
   std::vector<scene::CityBuilding> buildings(scene.buildings.size());
   for (std::size_t b = 0; b < buildings.size(); ++b)
     buildings[b].height_m = scene.buildings[b].height_m;
-  std::vector<scene::CityGenre> genres(types.size());
-  for (std::size_t g = 0; g < genres.size(); ++g) {
-    genres[g].genre = g;
-    genres[g].percent = 100.0 / static_cast<double>(genres.size());
+  std::vector<scene::CityTypeShare> shares(registry.size());
+  for (std::size_t g = 0; g < shares.size(); ++g) {
+    shares[g].type = g;
+    shares[g].percent = 100.0 / static_cast<double>(shares.size());
   }
-  const scene::CityAssignment assignment = scene::assign_city(buildings, genres, kSeed);
-  scene.building_types = &types;
+  const scene::CityAssignment assignment = scene::assign_city(buildings, shares, kSeed);
+  scene.building_types = &registry;
   for (std::size_t b = 0; b < scene.buildings.size(); ++b) {
-    const materials::BuildingTypeId id{
-        static_cast<std::uint16_t>(*assignment.genre_of_building[b])};
+    const materials::BuildingTypeId id{static_cast<std::uint16_t>(*assignment.type_of_building[b])};
     scene.buildings[b].building_type = id;
-    scene.buildings[b].wall_material = types.type(id).base_material;
-    scene.buildings[b].roof_material = types.type(id).roof_material;
+    scene.buildings[b].wall_material = registry.type(id).base_material;
+    scene.buildings[b].roof_material = registry.type(id).roof_material;
   }
 }
 

@@ -1,7 +1,7 @@
 add_executable(urbanray
   main.cpp output_path.cpp backend_option.cpp command_info.cpp command_patches.cpp command_import.cpp
   command_run.cpp command_sun.cpp command_weather.cpp command_viewfactors.cpp
-  field_recorder.cpp progress_bar.cpp run_pipeline.cpp run_outputs.cpp view_factor_settings.cpp
+  field_recorder.cpp progress_bar.cpp run_pipeline.cpp run_outputs.cpp
   command_types.cpp
   command_render.cpp render_camera.cpp render_inputs.cpp render_time.cpp
   command_view.cpp view_camera.cpp viewer_source.cpp)

@@ -22,6 +22,7 @@
 #include "apps/urbanray/render_inputs.h"
 #include "apps/urbanray/render_time.h"
 #include "apps/urbanray/run_pipeline.h"
+#include "core/angles.h"
 #include "core/input_error.h"
 #include "core/number_parsing.h"
 #include "render/render_mode.h"
@@ -59,12 +60,11 @@ render::ValueRange parse_range(std::string_view text) {
 // "sun elevation 53.2 deg, azimuth 181.4 deg", or that it is night.
 std::string describe_sun(const Vec3& sun) {
   if (sun.z <= 0.0) return "sun below the horizon (night)";
-  constexpr double kDeg = 180.0 / std::numbers::pi;
-  double azimuth_deg = std::atan2(sun.x, sun.y) * kDeg;  // clockwise from north
+  double azimuth_deg = std::atan2(sun.x, sun.y) * kDegreesPerRadian;  // clockwise from north
   if (azimuth_deg < 0.0) azimuth_deg += 360.0;
   char text[96];
   std::snprintf(text, sizeof text, "sun elevation %.1f deg, azimuth %.1f deg",
-                std::asin(std::min(1.0, sun.z)) * kDeg, azimuth_deg);
+                std::asin(std::min(1.0, sun.z)) * kDegreesPerRadian, azimuth_deg);
   return text;
 }
 

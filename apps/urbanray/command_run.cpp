@@ -41,7 +41,7 @@ void add_run_command(CLI::App& app, CommandAction& action) {
       ->add_option("--umep", options->umep_path,
                    "Weather from this UMEP met file instead of the scene's <weather>")
       ->excludes(epw);
-  const scene::PhysicsSettings defaults;
+  const PhysicsSettings& defaults = kDefaultPhysics;
   const auto default_text = [](auto value) { return " (default " + std::to_string(value) + ")"; };
   command
       ->add_option("--sample-grid", options->sample_grid_n,
@@ -93,18 +93,16 @@ void add_run_command(CLI::App& app, CommandAction& action) {
       const auto start = Clock::now();
       scene::Scene scene = scene::load_scene(options->scene_path);
       // The scene's <physics>, then what the command line overrides.
-      scene::PhysicsSettings& physics = scene.physics;
+      PhysicsSettings& physics = scene.physics;
       if (options->sample_grid_n) physics.sample_grid_n = *options->sample_grid_n;
       if (options->rays_per_point) physics.rays_per_point = *options->rays_per_point;
       if (options->sensor_rays) physics.sensor_rays = *options->sensor_rays;
       if (options->spin_up_days) physics.spin_up_days = *options->spin_up_days;
       if (options->sky) {
-        physics.sky =
-            *options->sky == "isotropic" ? scene::DiffuseSky::isotropic : scene::DiffuseSky::perez;
+        physics.sky = *diffuse_sky_from_string(*options->sky);
       }
       if (options->below_horizon) {
-        physics.below_horizon = *options->below_horizon == "sky" ? scene::BelowHorizonMiss::sky
-                                                                 : scene::BelowHorizonMiss::ground;
+        physics.below_horizon = *below_horizon_miss_from_string(*options->below_horizon);
       }
       if (options->indoor_temperature_C)
         physics.indoor_temperature_C = *options->indoor_temperature_C;

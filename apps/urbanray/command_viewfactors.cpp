@@ -10,7 +10,6 @@
 #include "apps/urbanray/backend_option.h"
 #include "apps/urbanray/command.h"
 #include "apps/urbanray/output_path.h"
-#include "apps/urbanray/view_factor_settings.h"
 #include "core/atomic_file.h"
 #include "core/input_error.h"
 #include "mesh/element.h"
@@ -55,10 +54,10 @@ void add_viewfactors_command(CLI::App& app, CommandAction& action) {
       const auto mesh = mesh::build_mesh(scene);
       const auto elements = mesh::one_element_per_patch(mesh);
       const auto tracer = rt::make_ray_tracer(options->backend, mesh);
-      scene::PhysicsSettings physics = scene.physics;
+      PhysicsSettings physics = scene.physics;
       if (options->sample_grid_n) physics.sample_grid_n = *options->sample_grid_n;
       if (options->rays_per_point) physics.rays_per_point = *options->rays_per_point;
-      const viewfactor::ViewFactorSettings settings = view_factor_settings_from(physics);
+      const viewfactor::ViewFactorSettings settings = viewfactor::view_factor_settings(physics);
       const auto view_factors =
           viewfactor::compute_view_factors(mesh, elements, *tracer, settings, scene.settings.seed);
       // Everything that can fail on the input has run: only now touch the output folder.

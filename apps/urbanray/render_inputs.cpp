@@ -9,7 +9,6 @@
 #include <utility>
 
 #include "apps/urbanray/render_time.h"
-#include "apps/urbanray/view_factor_settings.h"
 #include "core/check.h"
 #include "core/input_error.h"
 #include "output/element_field_view.h"
@@ -139,7 +138,7 @@ std::unique_ptr<RenderInputs> RenderInputs::with_own_geometry(scene::Scene scene
   inputs->render_tracer_ = rt::make_ray_tracer(backend, own.mesh, rt::PrimitiveSet::merged);
   inputs->material_detail_ = material_detail;
   if (material_detail) inputs->patch_elements_ = mesh::one_element_per_patch(own.mesh);
-  inputs->sky_view_settings_ = view_factor_settings_from(own.scene.physics);
+  inputs->sky_view_settings_ = viewfactor::view_factor_settings(own.scene.physics);
   return inputs;
 }
 
@@ -357,7 +356,7 @@ std::span<const double> RenderInputs::element_values(render::RenderMode mode,
                                                      std::size_t step) const {
   UR_CHECK(has_field(mode), "the inputs have the mode's field");
   if (mode == render::RenderMode::sky_view) return sky_view();
-  UR_CHECK(step < step_values_.size(), "a step of the inputs");
+  UR_CHECK_LT(step, step_values_.size(), "a step of the inputs");
   return step_values_[step][step_field_index(mode)];
 }
 

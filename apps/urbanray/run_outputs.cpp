@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "core/physical_constants.h"
 #include "core/version.h"
 #include "materials/building_type_registry.h"
 #include "output/element_series.h"
@@ -104,20 +105,20 @@ std::string run_summary_json(const RunPipeline& pipeline, const RunTiming& timin
        elements ? sum_svf_stderr / static_cast<double>(elements) : 0.0},
       {"max_element_factor_stderr", max_factor_stderr},
       {"max_beyond_domain_fraction", max_beyond},
-      {"sensor_rays_per_plane", pipeline.options().sensor_rays},
+      {"sensor_rays_per_plane", pipeline.options().physics.sensor_rays},
       {"max_sensor_sky_view_factor_stderr", max_sensor_stderr},
   };
   json["radiation"] = {
-      {"sky_model",
-       pipeline.options().sky == radiation::DiffuseSkyModel::perez ? "perez" : "isotropic"},
+      {"sky_model", to_string(pipeline.options().physics.sky)},
       {"shortwave_max_iterations", pipeline.shortwave_model().max_iterations()},
       {"shortwave_unconverged_steps", pipeline.shortwave_model().unconverged_steps()},
       {"longwave_max_iterations", pipeline.longwave_model().max_iterations()},
       {"longwave_unconverged_steps", pipeline.longwave_model().unconverged_steps()},
   };
   json["energy"] = {
-      {"indoor_temperature_C", pipeline.options().indoor_temperature_C},
-      {"deep_soil_temperature_C", pipeline.energy_model().deep_soil_temperature_K() - 273.15},
+      {"indoor_temperature_C", pipeline.options().physics.indoor_temperature_C},
+      {"deep_soil_temperature_C",
+       pipeline.energy_model().deep_soil_temperature_K() - kZeroCelsius_K},
       {"conduction_bytes_per_element",
        elements ? pipeline.energy_model().solver_bytes() / elements : 0},
   };
@@ -128,16 +129,16 @@ std::string run_summary_json(const RunPipeline& pipeline, const RunTiming& timin
                     [](const scene::Building& b) { return b.building_type.has_value(); });
   json["building_types"] = {{"typed_buildings", typed}};
   if (scene.city && scene.building_types != nullptr) {
-    nlohmann::ordered_json genres = nlohmann::ordered_json::array();
-    for (const scene::CityGenreCount& genre : scene.city->genres) {
-      genres.push_back({{"type", scene.building_types->type(genre.type).name},
-                        {"percent", genre.percent},
-                        {"buildings", genre.buildings}});
+    nlohmann::ordered_json types = nlohmann::ordered_json::array();
+    for (const scene::CityTypeCount& type : scene.city->types) {
+      types.push_back({{"type", scene.building_types->type(type.type).name},
+                       {"percent", type.percent},
+                       {"buildings", type.buildings}});
     }
     json["building_types"]["city_seed"] = scene.city->seed;
-    json["building_types"]["city_genres"] = genres;
+    json["building_types"]["city_genres"] = types;
     json["building_types"]["explicitly_typed"] = scene.city->explicitly_typed;
-    json["building_types"]["without_eligible_genre"] = scene.city->without_eligible_genre;
+    json["building_types"]["without_eligible_genre"] = scene.city->without_eligible_type;
   }
   json["warnings"] = pipeline.warnings();
   return json.dump(2) + "\n";

@@ -5,6 +5,7 @@
 
 #include "core/check.h"
 #include "core/input_error.h"
+#include "core/physical_constants.h"
 #include "materials/material_catalog.h"
 #include "rt/ray_tracer_factory.h"
 #include "sky/forcing.h"
@@ -24,15 +25,9 @@ std::vector<sky::ForcingStep> with_spin_up(const std::vector<sky::ForcingStep>& 
   return forcing;
 }
 
-RunOptions run_options_from(const scene::PhysicsSettings& physics) {
+RunOptions run_options_from(const PhysicsSettings& physics) {
   RunOptions options;
-  options.view_factors = view_factor_settings_from(physics);
-  options.sensor_rays = physics.sensor_rays;
-  options.sky = physics.sky == scene::DiffuseSky::isotropic ? radiation::DiffuseSkyModel::isotropic
-                                                            : radiation::DiffuseSkyModel::perez;
-  options.spin_up_days = physics.spin_up_days;
-  options.indoor_temperature_C = physics.indoor_temperature_C;
-  options.deep_soil_temperature_C = physics.deep_soil_temperature_C;
+  options.physics = physics;
   return options;
 }
 
@@ -62,8 +57,8 @@ RunPipeline::RunPipeline(scene::Scene scene, const RunOptions& options)
                      "<scene>: `urbanray run` needs a <weather epw=...|umep=...|"
                      "clear_sky=\"true\"> element, or --epw / --umep on the command line");
   }
-  if (options_.spin_up_days < 0) {
-    throw InputError("--spin-up-days " + std::to_string(options_.spin_up_days) +
+  if (options_.physics.spin_up_days < 0) {
+    throw InputError("--spin-up-days " + std::to_string(options_.physics.spin_up_days) +
                      ": expected 0 or more days");
   }
 
@@ -84,21 +79,21 @@ RunPipeline::RunPipeline(scene::Scene scene, const RunOptions& options)
   const std::size_t first_day_steps =
       std::min(period.size(), std::max<std::size_t>(1, steps_per_day));
   std::vector<sky::ForcingStep> forcing =
-      with_spin_up(period, first_day_steps, options_.spin_up_days);
+      with_spin_up(period, first_day_steps, options_.physics.spin_up_days);
   const std::size_t spin_up_steps = forcing.size() - period.size();
   std::optional<double> deep_soil_temperature_K;
-  if (options_.deep_soil_temperature_C) {
-    deep_soil_temperature_K = *options_.deep_soil_temperature_C + 273.15;
+  if (options_.physics.deep_soil_temperature_C) {
+    deep_soil_temperature_K = *options_.physics.deep_soil_temperature_C + kZeroCelsius_K;
   }
   if (options_.last_period_step) {
-    UR_CHECK(*options_.last_period_step < period.size(), "the last step is a step of the period");
+    UR_CHECK_LT(*options_.last_period_step, period.size(), "the last step is a step of the period");
     // The default deep-soil temperature is the mean air temperature of the whole forcing
     // (EnergyBalanceModel::initialise): fix it before cutting the forcing short, summed in
     // the same order so that the truncated run is bit-identical to the full one so far.
     if (!deep_soil_temperature_K) {
       double sum_C = 0.0;
       for (const sky::ForcingStep& step : forcing) sum_C += step.air_temperature_C;
-      deep_soil_temperature_K = sum_C / static_cast<double>(forcing.size()) + 273.15;
+      deep_soil_temperature_K = sum_C / static_cast<double>(forcing.size()) + kZeroCelsius_K;
     }
     forcing.resize(spin_up_steps + *options_.last_period_step + 1);
   }
@@ -112,9 +107,10 @@ RunPipeline::RunPipeline(scene::Scene scene, const RunOptions& options)
                     : materials::MaterialCatalog::builtin().default_ground();
 
   view_factors_ = &simulation_->add(std::make_unique<viewfactor::ViewFactorModel>(
-      elements_, options_.view_factors, scene_.settings.seed, surfaces_.specular_reflectance));
+      elements_, viewfactor::view_factor_settings(options_.physics), scene_.settings.seed,
+      surfaces_.specular_reflectance));
   radiation::ShortwaveSettings shortwave_settings;
-  shortwave_settings.sky = options_.sky;
+  shortwave_settings.sky = options_.physics.sky;
   shortwave_settings.beyond_domain_ground = ground_material;
   shortwave_ = &simulation_->add(
       std::make_unique<radiation::ShortwaveModel>(*view_factors_, surfaces_, shortwave_settings));
@@ -124,14 +120,14 @@ RunPipeline::RunPipeline(scene::Scene scene, const RunOptions& options)
       *view_factors_, surfaces_, surface_temperature_, longwave_settings));
 
   energy::EnergyBalanceSettings energy_settings;
-  energy_settings.indoor_temperature_K = options_.indoor_temperature_C + 273.15;
+  energy_settings.indoor_temperature_K = options_.physics.indoor_temperature_C + kZeroCelsius_K;
   energy_settings.deep_soil_temperature_K = deep_soil_temperature_K;
   energy_ = &simulation_->add(std::make_unique<energy::EnergyBalanceModel>(
       elements_, surface_temperature_, shortwave_->absorbed, longwave_->incoming, energy_settings));
 
   radiation::SensorSettings sensor_settings;
-  sensor_settings.rays = options_.sensor_rays;
-  sensor_settings.below_horizon_miss = options_.view_factors.below_horizon_miss;
+  sensor_settings.rays = options_.physics.sensor_rays;
+  sensor_settings.below_horizon_miss = options_.physics.below_horizon;
   sensor_settings.seed = scene_.settings.seed;
   sensors_ = &simulation_->add(std::make_unique<radiation::SensorModel>(
       sensor_points(scene_), *view_factors_, *shortwave_, *longwave_, sensor_settings));

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "apps/urbanray/field_recorder.h"
-#include "apps/urbanray/view_factor_settings.h"
+#include "core/physics_settings.h"
 #include "energy/energy_balance_model.h"
 #include "mesh/element.h"
 #include "mesh/mesh.h"
@@ -30,13 +30,8 @@ namespace urbanray::cli {
 
 struct RunOptions {
   std::string backend = std::string(rt::default_backend());
-  viewfactor::ViewFactorSettings view_factors;
-  int sensor_rays = 4096;
-  radiation::DiffuseSkyModel sky = radiation::DiffuseSkyModel::perez;
-  int spin_up_days = 1;  // repeats of the first day before the period
-  double indoor_temperature_C = 20.0;
-  std::optional<double> deep_soil_temperature_C;  // default: the period's mean air temperature
-  std::optional<sky::WeatherSource> weather;      // replaces the scene's <weather>
+  PhysicsSettings physics;  // the scene's <physics> with the command line's overrides
+  std::optional<sky::WeatherSource> weather;  // replaces the scene's <weather>
   // Elements per material of the face layouts (windows) rather than one per patch.
   bool material_detail = false;
   // Stop after this step of the period (0-based; spin-up steps not counted) instead of its
@@ -89,7 +84,7 @@ class RunPipeline {
 };
 
 // The run options a scene's <physics> asks for (the command line may override them).
-RunOptions run_options_from(const scene::PhysicsSettings& physics);
+RunOptions run_options_from(const PhysicsSettings& physics);
 
 // The forcing of a run: the first day's steps repeated spin_up_days times, then every step
 // of the period. first_day_steps: how many steps the first day has (the steps before start +

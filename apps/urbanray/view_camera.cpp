@@ -5,10 +5,11 @@
 #include <limits>
 #include <numbers>
 
+#include "core/angles.h"
+
 namespace urbanray::cli {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kOverviewAzimuth_deg = 30.0;
 constexpr double kOverviewDip_deg = 35.0;
 constexpr double kOverviewFov_deg = 60.0;
@@ -29,11 +30,12 @@ render::Camera overview_camera(const mesh::Mesh& mesh, int width, int height) {
   const Vec3 centre = (low + high) * 0.5;
   const double radius_m = std::max(0.5 * length(high - low), 1.0);
   // The sphere fits where its radius subtends the smaller half-angle of the view.
-  const double half_vertical = 0.5 * kOverviewFov_deg * kDeg;
+  const double half_vertical = 0.5 * kOverviewFov_deg * kRadiansPerDegree;
   const double aspect = static_cast<double>(width) / static_cast<double>(height);
   const double half_horizontal = std::atan(std::tan(half_vertical) * aspect);
   const double distance_m = radius_m / std::sin(std::min(half_vertical, half_horizontal));
-  const double azimuth = kOverviewAzimuth_deg * kDeg, dip = kOverviewDip_deg * kDeg;
+  const double azimuth = kOverviewAzimuth_deg * kRadiansPerDegree,
+               dip = kOverviewDip_deg * kRadiansPerDegree;
   const Vec3 forward{std::sin(azimuth) * std::cos(dip), std::cos(azimuth) * std::cos(dip),
                      -std::sin(dip)};
   return render::Camera{.eye = centre - forward * distance_m,

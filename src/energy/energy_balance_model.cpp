@@ -29,8 +29,8 @@ EnergyBalanceModel::EnergyBalanceModel(const mesh::ElementTable& elements,
 EnergyBalanceModel::~EnergyBalanceModel() = default;
 
 void EnergyBalanceModel::setup(simulation::Simulation& simulation) {
-  UR_CHECK(simulation.state().element_count() == elements_.elements.size(),
-           "the simulation's elements are the model's");
+  UR_CHECK_EQ(simulation.state().element_count(), elements_.elements.size(),
+              "the simulation's elements are the model's");
   simulation::FieldState& state = simulation.state();
   net_radiation = state.add<double>("net_radiation", "W/m2");
   sensible_heat = state.add<double>("sensible_heat", "W/m2");

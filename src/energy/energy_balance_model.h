@@ -18,6 +18,8 @@
 #include <optional>
 #include <vector>
 
+#include "core/physical_constants.h"
+#include "core/physics_settings.h"
 #include "energy/conduction_solver.h"
 #include "mesh/element.h"
 #include "mesh/mesh.h"
@@ -27,7 +29,7 @@
 namespace urbanray::energy {
 
 struct EnergyBalanceSettings {
-  double indoor_temperature_K = 293.15;
+  double indoor_temperature_K = kDefaultPhysics.indoor_temperature_C + kZeroCelsius_K;
   // The ground's deep-soil temperature; by default the mean air temperature of the period
   // (the annual mean would be better; a period of days is what the forcing has).
   std::optional<double> deep_soil_temperature_K;

@@ -41,9 +41,9 @@ double newton_surface_temperature(const SurfaceForcing& f, const SurfaceResponse
     // step's surface conductance.
     const double slope = -(4.0 * f.emissivity * kStefanBoltzmann_W_m2_K4 * t_K * t_K * t_K +
                            f.convection_coefficient_W_m2K + conduction.conductance_W_m2K);
-    UR_CHECK(slope < 0.0,
-             "the surface loses heat as it warms (some emission, convection "
-             "or conduction)");
+    UR_CHECK_LT(slope, 0.0,
+                "the surface loses heat as it warms (some emission, convection "
+                "or conduction)");
     const double next_K = t_K - residual / slope;
     // Stop on a small residual, or once the update is at round-off (a tolerance below what
     // double precision can resolve at this T).

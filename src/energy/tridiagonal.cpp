@@ -14,12 +14,12 @@ void solve_tridiagonal(const std::vector<double>& lower, const std::vector<doubl
   scratch.resize(n);
   // Forward sweep: scratch holds the modified upper diagonal, x the modified right side.
   double pivot = diagonal[0];
-  UR_CHECK(pivot != 0.0, "non-singular tridiagonal system");
+  UR_CHECK_NE(pivot, 0.0, "non-singular tridiagonal system");
   x[0] = rhs[0] / pivot;
   for (std::size_t i = 1; i < n; ++i) {
     scratch[i - 1] = upper[i - 1] / pivot;
     pivot = diagonal[i] - lower[i] * scratch[i - 1];
-    UR_CHECK(pivot != 0.0, "non-singular tridiagonal system");
+    UR_CHECK_NE(pivot, 0.0, "non-singular tridiagonal system");
     x[i] = (rhs[i] - lower[i] * x[i - 1]) / pivot;
   }
   // Back substitution.

@@ -71,7 +71,7 @@ BuildingTypeRegistry BuildingTypeRegistry::scan(const std::vector<fs::path>& typ
 }
 
 const BuildingType& BuildingTypeRegistry::type(BuildingTypeId id) const {
-  UR_CHECK(id.index < types_.size(), "building type id from this registry");
+  UR_CHECK_LT(id.index, types_.size(), "building type id from this registry");
   return types_[id.index];
 }
 

@@ -60,7 +60,7 @@ FaceLayout FaceLayout::windowed(const BuildingType& type, Vec2 face_extent_m,
   const WallProperties& wall = type.wall;
   UR_CHECK(wall.window_width_m > 0.0 && wall.window_height_m > 0.0 && wall.floor_height_m > 0.0,
            "building type wall sizes are positive (checked when type.xml is read)");
-  UR_CHECK(wall.window_gap_m >= 0.0, "building type window gap is not negative");
+  UR_CHECK_GE(wall.window_gap_m, 0.0, "building type window gap is not negative");
   FaceLayout layout;
   layout.type_ = &type;
   layout.base_material_ = base_material.value_or(type.base_material);

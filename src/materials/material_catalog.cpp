@@ -35,7 +35,7 @@ std::optional<MaterialId> MaterialCatalog::find(std::string_view name) const {
 }
 
 std::string_view MaterialCatalog::name(MaterialId id) const {
-  UR_CHECK(id.index < names_.size(), "material id within the catalog");
+  UR_CHECK_LT(id.index, names_.size(), "material id within the catalog");
   return names_[id.index];
 }
 

@@ -112,7 +112,7 @@ std::optional<MaterialId> MaterialDatabase::find(std::string_view name) const {
 }
 
 const Material& MaterialDatabase::material(MaterialId id) const {
-  UR_CHECK(id.index < materials_.size(), "material id within the database");
+  UR_CHECK_LT(id.index, materials_.size(), "material id within the database");
   return materials_[id.index];
 }
 

@@ -45,7 +45,7 @@ const Layer& soil_layer() {
 
 const MaterialProperties& material_properties(MaterialId id) {
   const std::vector<MaterialProperties>& properties = table();
-  UR_CHECK(id.index < properties.size(), "material id within the catalog");
+  UR_CHECK_LT(id.index, properties.size(), "material id within the catalog");
   return properties[id.index];
 }
 

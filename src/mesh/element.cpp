@@ -12,12 +12,12 @@
 namespace urbanray::mesh {
 
 std::uint32_t ElementTable::element_at(std::uint32_t patch_id, Vec2 face_uv) const {
-  UR_CHECK(patch_id + 1 < first_element_of_patch.size(), "patch id within the element table");
+  UR_CHECK_LT(patch_id + 1, first_element_of_patch.size(), "patch id within the element table");
   const std::uint32_t first = first_element_of_patch[patch_id];
   const std::uint32_t count = element_count_of_patch(patch_id);
-  UR_CHECK(count >= 1, "every patch has an element");
+  UR_CHECK_GE(count, 1, "every patch has an element");
   if (count == 1) return first;
-  UR_CHECK(mesh != nullptr, "a table with split patches knows its mesh");
+  UR_CHECK_NE(mesh, nullptr, "a table with split patches knows its mesh");
   const materials::MaterialId material =
       mesh->faces[mesh->patches[patch_id].face_id].layout.at(face_uv).material;
   std::uint32_t largest = first;
@@ -67,7 +67,7 @@ ElementTable one_element_per_patch(const Mesh& mesh) {
 }
 
 ElementTable detailed_elements(const Mesh& mesh, int samples_per_side) {
-  UR_CHECK(samples_per_side >= 1, "at least one layout sample per side");
+  UR_CHECK_GE(samples_per_side, 1, "at least one layout sample per side");
   const std::size_t patch_count = mesh.patches.size();
   const auto n = static_cast<std::size_t>(samples_per_side);
   const double inv_n = 1.0 / static_cast<double>(samples_per_side);

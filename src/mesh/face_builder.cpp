@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/angles.h"
 #include "core/check.h"
 #include "core/input_error.h"
 #include "materials/building_type_registry.h"
@@ -63,7 +64,7 @@ Face wall_face(const scene::Building& building, Vec2 a, Vec2 b) {
 // The roof: normal up, u at roof_u_axis_deg counter-clockwise from east, v 90 degrees
 // counter-clockwise from u; the footprint in those coordinates is the outline.
 Face roof_face(const scene::Building& building) {
-  const double angle_rad = building.roof_u_axis_deg * std::numbers::pi / 180.0;
+  const double angle_rad = radians(building.roof_u_axis_deg);
   const Vec3 u_axis{std::cos(angle_rad), std::sin(angle_rad), 0.0};
   const Vec3 v_axis{-u_axis.y, u_axis.x, 0.0};
   std::vector<Vec2> ring;
@@ -164,8 +165,8 @@ std::vector<Face> build_faces(const scene::Scene& scene) {
   std::vector<Face> faces;
   for (const scene::Building& building : scene.buildings) {
     const auto& footprint = building.footprint_m;
-    UR_CHECK(footprint.size() >= 3, "a footprint has at least 3 points");
-    UR_CHECK(signed_area(footprint) > 0.0, "footprints are counter-clockwise seen from above");
+    UR_CHECK_GE(footprint.size(), 3, "a footprint has at least 3 points");
+    UR_CHECK_GT(signed_area(footprint), 0.0, "footprints are counter-clockwise seen from above");
     for (std::size_t i = 0; i < footprint.size(); ++i) {
       const Vec2 a = footprint[i];
       const Vec2 b = footprint[(i + 1) % footprint.size()];

@@ -172,7 +172,7 @@ class FaceVertices {
 
  private:
   std::uint32_t add(Vec2 uv) {
-    UR_CHECK(vertices_.size() < kNoVertex, "a face has fewer than 2^32 - 1 vertices");
+    UR_CHECK_LT(vertices_.size(), kNoVertex, "a face has fewer than 2^32 - 1 vertices");
     vertices_.push_back(to_float(face_.frame.to_world(uv)));
     return static_cast<std::uint32_t>(vertices_.size() - 1);
   }

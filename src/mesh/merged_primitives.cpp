@@ -47,7 +47,7 @@ class VertexCompactor {
 std::vector<std::uint32_t> face_patch_starts(const Mesh& mesh) {
   std::vector<std::uint32_t> starts(mesh.faces.size() + 1, 0);
   for (const Patch& patch : mesh.patches) {
-    UR_CHECK(patch.face_id < mesh.faces.size(), "patch faces exist");
+    UR_CHECK_LT(patch.face_id, mesh.faces.size(), "patch faces exist");
     ++starts[patch.face_id + 1];
   }
   for (std::size_t f = 0; f < mesh.faces.size(); ++f) starts[f + 1] += starts[f];
@@ -70,7 +70,7 @@ void merge_face(const Mesh& mesh, std::uint32_t face_id, std::uint32_t first_pat
   std::vector<std::uint32_t> whole(static_cast<std::size_t>(columns) * rows, kNone);
   for (std::uint32_t p = first_patch; p < end_patch; ++p) {
     const Patch& patch = mesh.patches[p];
-    UR_CHECK(patch.face_id == face_id, "a face's patches are contiguous");
+    UR_CHECK_EQ(patch.face_id, face_id, "a face's patches are contiguous");
     if (is_whole_cell(patch)) whole[at(patch.cell.column, patch.cell.row)] = p;
   }
 
@@ -104,8 +104,8 @@ void merge_face(const Mesh& mesh, std::uint32_t face_id, std::uint32_t first_pat
         const std::uint32_t row_start = whole[at(column, r)];
         // The rectangle's cells in a row are consecutive patches (patch_at relies on it).
         for (std::uint32_t c = column; c < end_column; ++c) {
-          UR_CHECK(whole[at(c, r)] == row_start + (c - column),
-                   "a row's whole cells are consecutive patches");
+          UR_CHECK_EQ(whole[at(c, r)], row_start + (c - column),
+                      "a row's whole cells are consecutive patches");
           whole[at(c, r)] = kNone;
         }
         merged.first_patch_of_row.push_back(row_start);
@@ -121,8 +121,8 @@ void merge_face(const Mesh& mesh, std::uint32_t face_id, std::uint32_t first_pat
       merged.primitives.push_back({corner(column, row, 0), corner(end_column - 1, row, 1),
                                    corner(end_column - 1, end_row - 1, 2),
                                    corner(column, end_row - 1, 3)});
-      UR_CHECK(merged.rectangles.size() < MergedPrimitives::kRectangleTarget,
-               "fewer than 2^31 rectangles");
+      UR_CHECK_LT(merged.rectangles.size(), MergedPrimitives::kRectangleTarget,
+                  "fewer than 2^31 rectangles");
       merged.primitive_target.push_back(MergedPrimitives::kRectangleTarget +
                                         static_cast<std::uint32_t>(merged.rectangles.size()));
       merged.primitive_face.push_back(face_id);
@@ -147,7 +147,7 @@ void merge_face(const Mesh& mesh, std::uint32_t face_id, std::uint32_t first_pat
 }  // namespace
 
 MergedPrimitives merge_primitives(const Mesh& mesh) {
-  UR_CHECK(mesh.patches.size() < MergedPrimitives::kRectangleTarget, "fewer than 2^31 patches");
+  UR_CHECK_LT(mesh.patches.size(), MergedPrimitives::kRectangleTarget, "fewer than 2^31 patches");
   MergedPrimitives merged;
   VertexCompactor vertex(mesh, merged);
   const std::vector<std::uint32_t> starts = face_patch_starts(mesh);

@@ -33,10 +33,10 @@ std::uint32_t band_of(const std::vector<double>& bounds, double v) {
 }  // namespace
 
 std::uint32_t patch_cell_count(double extent_m, double patch_size_m) {
-  UR_CHECK(patch_size_m > 0.0, "the patch size is positive");
+  UR_CHECK_GT(patch_size_m, 0.0, "the patch size is positive");
   UR_CHECK(extent_m >= 0.0 && std::isfinite(extent_m), "face extents are finite");
   const double cells = std::ceil(extent_m / patch_size_m - 1e-9);
-  UR_CHECK(cells < 4.0e9, "a face has fewer than 4e9 patch columns or rows");
+  UR_CHECK_LT(cells, 4.0e9, "a face has fewer than 4e9 patch columns or rows");
   return std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::max(cells, 1.0)));
 }
 

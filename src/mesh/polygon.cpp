@@ -29,7 +29,7 @@ Vec3 newell_normal(std::span<const Vec3> polygon) {
 }
 
 void ConvexPolygon::push_back(Vec2 p) {
-  UR_CHECK(size < kCapacity, "a clipped patch piece has at most 8 vertices");
+  UR_CHECK_LT(size, kCapacity, "a clipped patch piece has at most 8 vertices");
   vertices[size++] = p;
 }
 

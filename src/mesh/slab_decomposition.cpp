@@ -28,7 +28,7 @@ double SlabDecomposition::v_at(const Edge& edge, double u) {
 SlabDecomposition::SlabDecomposition(const FaceOutline& outline,
                                      std::vector<double> column_bounds_u)
     : column_bounds_(std::move(column_bounds_u)) {
-  UR_CHECK(column_bounds_.size() >= 2, "a face has at least one patch column");
+  UR_CHECK_GE(column_bounds_.size(), 2, "a face has at least one patch column");
   UR_CHECK(std::is_sorted(column_bounds_.begin(), column_bounds_.end()), "column bounds increase");
 
   // Step 1: the non-vertical edges of every ring, included rings first.

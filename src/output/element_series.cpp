@@ -58,7 +58,8 @@ ElementSeriesWriter::ElementSeriesWriter(const mesh::Mesh& mesh, const mesh::Ele
     std::string label = field_column_name(column.name, column.unit);
     UR_CHECK(label != "time" && label != "element" && label != "patch" && label != "surface_kind",
              "a field is not labelled like a fixed column");
-    for (const std::string& other : labels) UR_CHECK(other != label, "fields have distinct labels");
+    for (const std::string& other : labels)
+      UR_CHECK_NE(other, label, "fields have distinct labels");
     header_ += ',';
     header_ += label;
     labels.push_back(std::move(label));
@@ -68,7 +69,7 @@ ElementSeriesWriter::ElementSeriesWriter(const mesh::Mesh& mesh, const mesh::Ele
 
   element_prefix_.reserve(elements.elements.size());
   for (const mesh::Element& element : elements.elements) {
-    UR_CHECK(element.patch_id < mesh.patches.size(), "an element's patch is the mesh's");
+    UR_CHECK_LT(element.patch_id, mesh.patches.size(), "an element's patch is the mesh's");
     std::string prefix = ",";
     prefix += std::to_string(element.id);
     prefix += ',';
@@ -81,13 +82,13 @@ ElementSeriesWriter::ElementSeriesWriter(const mesh::Mesh& mesh, const mesh::Ele
 
 void ElementSeriesWriter::append_step(std::string_view time_iso,
                                       std::span<const ElementFieldView> fields) {
-  UR_CHECK(time_iso.find_first_of(",\"\r\n") == std::string_view::npos,
-           "a step's time needs no CSV quoting");
-  UR_CHECK(fields.size() == columns_.size(), "a step gives every column of the series");
+  UR_CHECK_EQ(time_iso.find_first_of(",\"\r\n"), std::string_view::npos,
+              "a step's time needs no CSV quoting");
+  UR_CHECK_EQ(fields.size(), columns_.size(), "a step gives every column of the series");
   for (std::size_t f = 0; f < fields.size(); ++f) {
     UR_CHECK(fields[f].name == columns_[f].name && fields[f].unit == columns_[f].unit,
              "a step gives the series' columns in their order");
-    UR_CHECK(fields[f].values.size() == element_prefix_.size(), "a field has a value per element");
+    UR_CHECK_EQ(fields[f].values.size(), element_prefix_.size(), "a field has a value per element");
   }
   text_.reserve(text_.size() +
                 element_prefix_.size() * (time_iso.size() + 24 + fields.size() * 20));

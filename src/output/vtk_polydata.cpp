@@ -27,14 +27,14 @@ void append_float(std::string& out, float value) {
   }
   std::array<char, 32> buffer{};
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  UR_CHECK(result.ec == std::errc(), "a float fits 32 characters");
+  UR_CHECK_EQ(result.ec, std::errc(), "a float fits 32 characters");
   out.append(buffer.data(), result.ptr);
 }
 
 void append_integer(std::string& out, std::int64_t value) {
   std::array<char, 24> buffer{};
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  UR_CHECK(result.ec == std::errc(), "an integer fits 24 characters");
+  UR_CHECK_EQ(result.ec, std::errc(), "an integer fits 24 characters");
   out.append(buffer.data(), result.ptr);
 }
 
@@ -79,9 +79,9 @@ bool is_triangle(const std::array<std::uint32_t, 4>& primitive) {
 
 VtkPolyDataWriter::VtkPolyDataWriter(const mesh::Mesh& mesh, const mesh::ElementTable& elements)
     : elements_(elements), cell_count_(mesh.primitives.size()), cell_patch_(mesh.primitive_patch) {
-  UR_CHECK(mesh.primitive_patch.size() == mesh.primitives.size(), "a patch for every primitive");
-  UR_CHECK(elements.first_element_of_patch.size() == mesh.patches.size() + 1,
-           "the element table is the mesh's");
+  UR_CHECK_EQ(mesh.primitive_patch.size(), mesh.primitives.size(), "a patch for every primitive");
+  UR_CHECK_EQ(elements.first_element_of_patch.size(), mesh.patches.size() + 1,
+              "the element table is the mesh's");
   // Int32 connectivity and offsets (VTK's default id type before 9.0; readable everywhere).
   UR_CHECK(mesh.primitives.size() * 4 <
                static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()),
@@ -126,7 +126,7 @@ VtkPolyDataWriter::VtkPolyDataWriter(const mesh::Mesh& mesh, const mesh::Element
   for (const auto& primitive : mesh.primitives) {
     const std::size_t corners = is_triangle(primitive) ? 3 : 4;
     for (std::size_t k = 0; k < corners; ++k) {
-      UR_CHECK(primitive[k] < mesh.vertices.size(), "primitive vertices index the mesh's");
+      UR_CHECK_LT(primitive[k], mesh.vertices.size(), "primitive vertices index the mesh's");
       connectivity.push_back(primitive[k]);
     }
     offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
@@ -146,12 +146,12 @@ std::string VtkPolyDataWriter::xml(std::span<const ElementFieldView> fields) con
   std::vector<std::string> labels;
   labels.reserve(fields.size());
   for (const ElementFieldView& field : fields) {
-    UR_CHECK(field.values.size() == elements_.elements.size(), "a field has a value per element");
+    UR_CHECK_EQ(field.values.size(), elements_.elements.size(), "a field has a value per element");
     std::string label = field_column_name(field.name, field.unit);
     UR_CHECK(label != kVtkPatchIdArray && label != kVtkSurfaceKindArray,
              "a field is not labelled like a patch array");
     for (const std::string& other : labels) {
-      UR_CHECK(other != label, "fields have distinct labels");
+      UR_CHECK_NE(other, label, "fields have distinct labels");
     }
     labels.push_back(std::move(label));
   }

@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "core/physics_settings.h"
 #include "core/vec.h"
 #include "radiation/longwave_model.h"
 #include "radiation/shortwave_model.h"
@@ -52,9 +53,8 @@ struct SensorReading {
 };
 
 struct SensorSettings {
-  int rays = 4096;  // per sensor plane
-  viewfactor::BelowHorizonMiss below_horizon_miss =
-      viewfactor::BelowHorizonMiss::ground_beyond_domain;
+  int rays = kDefaultPhysics.sensor_rays;  // per sensor plane
+  BelowHorizonMiss below_horizon_miss = kDefaultPhysics.below_horizon;
   std::uint64_t seed = 1;
 };
 

@@ -38,8 +38,8 @@ ExchangeResult ShortwaveSolver::solve(const ShortwaveSky& sky,
            "one mirrored value per element");
   UR_CHECK(fields.transmitted_W_m2.empty() || fields.transmitted_W_m2.size() == n,
            "one transmitted value per element");
-  UR_CHECK(sky.patch_radiance_W_m2_sr.size() == viewfactor::kTregenzaPatchCount,
-           "a radiance per Tregenza patch");
+  UR_CHECK_EQ(sky.patch_radiance_W_m2_sr.size(), viewfactor::kTregenzaPatchCount,
+              "a radiance per Tregenza patch");
 
   // Step 1: what arrives straight from the sun, the sky and the ground beyond the domain.
   tbb::parallel_for(

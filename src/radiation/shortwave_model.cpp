@@ -8,7 +8,7 @@
 
 namespace urbanray::radiation {
 
-ShortwaveSky shortwave_sky(const sky::ForcingStep& forcing, DiffuseSkyModel model,
+ShortwaveSky shortwave_sky(const sky::ForcingStep& forcing, DiffuseSky model,
                            const TregenzaSkyQuadrature& sky_quadrature, double ground_albedo) {
   ShortwaveSky sky;
   const bool sun_up = viewfactor::sun_is_up(forcing);
@@ -16,7 +16,7 @@ ShortwaveSky shortwave_sky(const sky::ForcingStep& forcing, DiffuseSkyModel mode
   sky.dni_W_m2 = sun_up ? std::max(0.0, forcing.dni_W_m2) : 0.0;
   sky.dhi_W_m2 = std::max(0.0, forcing.dhi_W_m2);
   sky.patch_radiance_W_m2_sr =
-      model == DiffuseSkyModel::perez && sun_up
+      model == DiffuseSky::perez && sun_up
           ? sky_quadrature.perez(
                 {sky.dhi_W_m2, sky.dni_W_m2, forcing.sun_zenith_deg, forcing.sun_azimuth_deg,
                  sky::day_of_year(forcing.time.year, forcing.time.month, forcing.time.day)})

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "core/physics_settings.h"
 #include "materials/material_catalog.h"
 #include "radiation/element_surfaces.h"
 #include "radiation/shortwave.h"
@@ -16,10 +17,8 @@
 
 namespace urbanray::radiation {
 
-enum class DiffuseSkyModel : std::uint8_t { isotropic, perez };
-
 struct ShortwaveSettings {
-  DiffuseSkyModel sky = DiffuseSkyModel::perez;
+  DiffuseSky sky = kDefaultPhysics.sky;
   ExchangeSettings exchange;
   // The material of the open ground beyond the domain (the scene's ground material).
   materials::MaterialId beyond_domain_ground;
@@ -64,7 +63,7 @@ class ShortwaveModel final : public simulation::Model {
 };
 
 // The sky of one step: the sun and the Tregenza patch radiances (zero at night).
-ShortwaveSky shortwave_sky(const sky::ForcingStep& forcing, DiffuseSkyModel model,
+ShortwaveSky shortwave_sky(const sky::ForcingStep& forcing, DiffuseSky model,
                            const TregenzaSkyQuadrature& sky_quadrature, double ground_albedo);
 
 }  // namespace urbanray::radiation

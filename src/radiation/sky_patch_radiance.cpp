@@ -4,17 +4,16 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/angles.h"
 #include "core/check.h"
 #include "sky/clear_sky.h"
 
 namespace urbanray::radiation {
-namespace {
-constexpr double kDegree = std::numbers::pi / 180.0;
-}  // namespace
+namespace {}  // namespace
 
 double projected_solid_angle_sr(const sky::SkyPatch& patch) {
-  const double sin_max = std::sin(patch.altitude_max_deg * kDegree);
-  const double sin_min = std::sin(patch.altitude_min_deg * kDegree);
+  const double sin_max = std::sin(patch.altitude_max_deg * kRadiansPerDegree);
+  const double sin_min = std::sin(patch.altitude_min_deg * kRadiansPerDegree);
   return std::numbers::pi * (sin_max * sin_max - sin_min * sin_min) *
          (patch.azimuth_max_deg - patch.azimuth_min_deg) / 360.0;
 }
@@ -39,10 +38,10 @@ TregenzaSkyQuadrature::TregenzaSkyQuadrature(const std::vector<sky::SkyPatch>& p
   constexpr int n = kCellsPerSide;
   for (const sky::SkyPatch& patch : patches) {
     projected_sr_.push_back(projected_solid_angle_sr(patch));
-    const double zeta_top = (90.0 - patch.altitude_max_deg) * kDegree;
-    const double zeta_bottom = (90.0 - patch.altitude_min_deg) * kDegree;
+    const double zeta_top = (90.0 - patch.altitude_max_deg) * kRadiansPerDegree;
+    const double zeta_bottom = (90.0 - patch.altitude_min_deg) * kRadiansPerDegree;
     const double d_zeta = (zeta_bottom - zeta_top) / n;
-    const double d_phi = (patch.azimuth_max_deg - patch.azimuth_min_deg) * kDegree / n;
+    const double d_phi = (patch.azimuth_max_deg - patch.azimuth_min_deg) * kRadiansPerDegree / n;
     for (int i = 0; i < n; ++i) {
       const double zeta0 = zeta_top + i * d_zeta;
       const double s0 = std::sin(zeta0), s1 = std::sin(zeta0 + d_zeta);
@@ -50,7 +49,7 @@ TregenzaSkyQuadrature::TregenzaSkyQuadrature(const std::vector<sky::SkyPatch>& p
       const double weight_sr = 0.5 * (s1 * s1 - s0 * s0) * d_phi;
       const double zeta = zeta0 + 0.5 * d_zeta;
       for (int j = 0; j < n; ++j) {
-        const double phi = patch.azimuth_min_deg * kDegree + (j + 0.5) * d_phi;
+        const double phi = patch.azimuth_min_deg * kRadiansPerDegree + (j + 0.5) * d_phi;
         // Azimuth clockwise from north: x east = sin(phi), y north = cos(phi).
         const Vec3 direction{std::sin(zeta) * std::sin(phi), std::sin(zeta) * std::cos(phi),
                              std::cos(zeta)};
@@ -93,7 +92,7 @@ std::vector<double> TregenzaSkyQuadrature::perez(const sky::PerezSkyInput& input
     radiance[k] = sum;
     total += sum;
   }
-  UR_CHECK(total > 0.0, "the Perez sky has positive radiance somewhere");
+  UR_CHECK_GT(total, 0.0, "the Perez sky has positive radiance somewhere");
   // Step 2: normalise to DHI and divide by each patch's projected solid angle.
   for (std::size_t k = 0; k < radiance.size(); ++k) {
     radiance[k] = input.dhi_W_m2 * radiance[k] / total / projected_sr_[k];

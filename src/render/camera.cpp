@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/angles.h"
 #include "core/number_format.h"
 
 namespace urbanray::render {
@@ -45,7 +46,7 @@ CameraFrame::CameraFrame(const Camera& camera) : camera_(camera) {
   forward_ = normalize(camera.look_at - camera.eye);
   right_ = normalize(cross(forward_, camera.up));
   up_ = cross(right_, forward_);
-  half_height_ = std::tan(0.5 * camera.fov_deg * std::numbers::pi / 180.0);
+  half_height_ = std::tan(radians(0.5 * camera.fov_deg));
   half_width_ =
       half_height_ * static_cast<double>(camera.width) / static_cast<double>(camera.height);
 }

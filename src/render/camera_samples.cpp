@@ -8,21 +8,10 @@
 #include <tbb/parallel_for.h>
 
 #include "core/check.h"
+#include "core/split_mix64.h"
 
 namespace urbanray::render {
 namespace {
-
-// SplitMix64's output function (Steele, Lea & Flood, "Fast splittable pseudorandom number
-// generators", OOPSLA 2014): a bijective 64-bit mix with good avalanche.
-std::uint64_t split_mix(std::uint64_t z) {
-  z += 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-// The top 53 bits as a double in [0, 1).
-double unit_interval(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
 // floor(sqrt(n)), guarded against the rounding of sqrt.
 int strata_of(int samples_per_pixel) {
@@ -39,10 +28,10 @@ Vec2 sample_offset(std::uint64_t seed_key, int x, int y, int sample, int samples
       static_cast<std::uint64_t>(y) * static_cast<std::uint64_t>(image_width) +
       static_cast<std::uint64_t>(x);
   const std::uint64_t key =
-      split_mix(seed_key ^ (pixel * static_cast<std::uint64_t>(samples_per_pixel) +
-                            static_cast<std::uint64_t>(sample)));
+      split_mix64_mix(seed_key ^ (pixel * static_cast<std::uint64_t>(samples_per_pixel) +
+                                  static_cast<std::uint64_t>(sample)));
   const double u1 = unit_interval(key);
-  const double u2 = unit_interval(split_mix(key));
+  const double u2 = unit_interval(split_mix64_mix(key));
   // One stratum (and the samples past the strata) is the uniform point itself.
   if (strata == 1 || sample >= strata * strata) return {u1, u2};
   const double cell_x = sample % strata;
@@ -56,18 +45,18 @@ Vec2 sample_offset(std::uint64_t seed_key, int x, int y, int sample, int samples
 
 Vec2 pixel_sample_offset(std::uint64_t seed, int x, int y, int sample, int samples_per_pixel,
                          int image_width) {
-  return sample_offset(split_mix(seed), x, y, sample, samples_per_pixel,
+  return sample_offset(split_mix64_mix(seed), x, y, sample, samples_per_pixel,
                        strata_of(samples_per_pixel), image_width);
 }
 
 void trace_camera_samples(const CameraFrame& frame, int samples_per_pixel, std::uint64_t seed,
                           const rt::RayTracer& tracer,
                           const std::function<void(const CameraBatch&)>& consume) {
-  UR_CHECK(samples_per_pixel >= 1, "at least one sample per pixel");
+  UR_CHECK_GE(samples_per_pixel, 1, "at least one sample per pixel");
   const int width = frame.camera().width;
   const int height = frame.camera().height;
   const int tile_rows = (height + kTileSize - 1) / kTileSize;
-  const std::uint64_t seed_key = split_mix(seed);
+  const std::uint64_t seed_key = split_mix64_mix(seed);
   const int strata = strata_of(samples_per_pixel);
   tbb::parallel_for(
       tbb::blocked_range<int>(0, tile_rows, 1), [&](const tbb::blocked_range<int>& rows) {

@@ -11,6 +11,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "core/angles.h"
 #include "core/check.h"
 #include "render/camera_samples.h"
 #include "render/colour_bar.h"
@@ -128,8 +129,7 @@ LinearRgb field_colour(const FieldSample& s, std::span<const double> element_val
 constexpr float kMaxFootprintStretch = 1000.0f;
 
 float sample_spread(const Camera& camera, int samples_per_pixel) {
-  const double pixel =
-      2.0 * std::tan(0.5 * camera.fov_deg * std::numbers::pi / 180.0) / camera.height;
+  const double pixel = 2.0 * std::tan(radians(0.5 * camera.fov_deg)) / camera.height;
   return static_cast<float>(pixel / std::sqrt(static_cast<double>(samples_per_pixel)));
 }
 

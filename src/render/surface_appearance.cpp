@@ -84,13 +84,13 @@ SurfaceAppearance::SurfaceAppearance(const mesh::Mesh& mesh,
 }
 
 LinearRgb SurfaceAppearance::flat_colour(materials::MaterialId material) const {
-  UR_CHECK(material.index < looks_.size(), "material id within the catalog");
+  UR_CHECK_LT(material.index, looks_.size(), "material id within the catalog");
   return looks_[material.index].flat;
 }
 
 LinearRgb SurfaceAppearance::material_colour(materials::MaterialId material, Vec2 face_uv_m,
                                              float footprint_m) const {
-  UR_CHECK(material.index < looks_.size(), "material id within the catalog");
+  UR_CHECK_LT(material.index, looks_.size(), "material id within the catalog");
   const MaterialLook& look = looks_[material.index];
   if (!look.texture) return look.flat;
   constexpr double inverse_tile = 1.0 / materials::kSurfaceTextureTile_m;

@@ -92,7 +92,7 @@ bool BruteForceRayTracer::any_hit(const Ray& ray) const {
 
 void BruteForceRayTracer::intersect(std::span<const Ray> rays, std::span<Hit> hits,
                                     Coherence /*coherence*/) const {
-  UR_CHECK(hits.size() == rays.size(), "one hit per ray");
+  UR_CHECK_EQ(hits.size(), rays.size(), "one hit per ray");
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), kRaysPerTask),
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       for (std::size_t i = range.begin(); i != range.end(); ++i) {
@@ -103,7 +103,7 @@ void BruteForceRayTracer::intersect(std::span<const Ray> rays, std::span<Hit> hi
 
 void BruteForceRayTracer::occluded(std::span<const Ray> rays, std::span<std::uint8_t> occluded,
                                    Coherence /*coherence*/) const {
-  UR_CHECK(occluded.size() == rays.size(), "one result per ray");
+  UR_CHECK_EQ(occluded.size(), rays.size(), "one result per ray");
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), kRaysPerTask),
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       for (std::size_t i = range.begin(); i != range.end(); ++i) {

@@ -188,7 +188,7 @@ EmbreeRayTracer::EmbreeRayTracer(const mesh::Mesh& mesh, PrimitiveSet set)
 
 void EmbreeRayTracer::intersect(std::span<const Ray> rays, std::span<Hit> hits,
                                 Coherence coherence) const {
-  UR_CHECK(hits.size() == rays.size(), "one hit per ray");
+  UR_CHECK_EQ(hits.size(), rays.size(), "one hit per ray");
   RTCScene scene = scene_.get();
   const RTCIntersectContext context_template = make_context(coherence);
   for_each_packet<RTCRayHit16>(
@@ -223,7 +223,7 @@ void EmbreeRayTracer::intersect(std::span<const Ray> rays, std::span<Hit> hits,
 
 void EmbreeRayTracer::occluded(std::span<const Ray> rays, std::span<std::uint8_t> occluded,
                                Coherence coherence) const {
-  UR_CHECK(occluded.size() == rays.size(), "one result per ray");
+  UR_CHECK_EQ(occluded.size(), rays.size(), "one result per ray");
   RTCScene scene = scene_.get();
   const RTCIntersectContext context_template = make_context(coherence);
   for_each_packet<RTCRay16>(rays.size(),

@@ -5,7 +5,7 @@ urbanray_module(scene
     city_assignment.cpp
     city_builder.cpp
     footprint.cpp
-    genre_flow.cpp
+    type_share_flow.cpp
     material_lookup.cpp
     number_parsing.cpp
     planar_polygon.cpp

@@ -7,8 +7,8 @@
 #include <utility>
 
 #include "core/check.h"
-#include "scene/genre_flow.h"
-#include "scene/split_mix64.h"
+#include "core/split_mix64.h"
+#include "scene/type_share_flow.h"
 
 namespace urbanray::scene {
 namespace {
@@ -27,88 +27,88 @@ std::vector<std::size_t> random_permutation(std::size_t n, SplitMix64& random) {
   return order;
 }
 
-// The buildings admitted by exactly the same genres form a class; the flow works on classes.
+// The buildings admitted by exactly the same types form a class; the flow works on classes.
 struct BuildingClasses {
-  std::vector<std::vector<bool>> admits;          // [genre][class]
+  std::vector<std::vector<bool>> admits;          // [type][class]
   std::vector<std::vector<std::size_t>> members;  // per class, building indices in input order
 };
 
 // Steps 2 and 3 of city_assignment.h: target counts that the rules allow, and the part of the
-// genre x class network each genre and class belongs to after the splits.
+// type x class network each type and class belongs to after the splits.
 struct Targets {
-  std::vector<std::size_t> per_genre;
-  std::vector<std::size_t> part_of_genre, part_of_class;
+  std::vector<std::size_t> per_type;
+  std::vector<std::size_t> part_of_type, part_of_class;
 };
 
-Targets feasible_targets(std::span<const CityGenre> genres, const BuildingClasses& classes,
+Targets feasible_targets(std::span<const CityTypeShare> types, const BuildingClasses& classes,
                          SplitMix64& random) {
-  const std::size_t genre_count = genres.size(), class_count = classes.members.size();
+  const std::size_t type_count = types.size(), class_count = classes.members.size();
   Targets result;
-  result.per_genre.assign(genre_count, 0);
-  result.part_of_genre.assign(genre_count, 0);
+  result.per_type.assign(type_count, 0);
+  result.part_of_type.assign(type_count, 0);
   result.part_of_class.assign(class_count, 0);
 
-  // A part: some genres and the classes only they share. The first is everything; each part
-  // whose targets cannot be met splits into its blocking genres with the classes they admit,
+  // A part: some types and the classes only they share. The first is everything; each part
+  // whose targets cannot be met splits into its blocking types with the classes they admit,
   // and the rest.
   struct Part {
-    std::vector<std::size_t> genres, classes;
+    std::vector<std::size_t> types, classes;
   };
   std::vector<Part> pending(1);
-  pending[0].genres.resize(genre_count);
-  std::iota(pending[0].genres.begin(), pending[0].genres.end(), std::size_t{0});
+  pending[0].types.resize(type_count);
+  std::iota(pending[0].types.begin(), pending[0].types.end(), std::size_t{0});
   pending[0].classes.resize(class_count);
   std::iota(pending[0].classes.begin(), pending[0].classes.end(), std::size_t{0});
   std::size_t parts_done = 0;
   while (!pending.empty()) {
     const Part part = std::move(pending.back());
     pending.pop_back();
-    if (part.genres.empty()) continue;
+    if (part.types.empty()) continue;
 
     // Step 2 on this part: Hamilton targets over its buildings.
     std::vector<double> weights;
-    for (const std::size_t g : part.genres) weights.push_back(genres[g].percent);
+    for (const std::size_t g : part.types) weights.push_back(types[g].percent);
     std::vector<std::size_t> sizes;
     std::size_t seats = 0;
     for (const std::size_t k : part.classes) {
       sizes.push_back(classes.members[k].size());
       seats += classes.members[k].size();
     }
-    const std::vector<std::size_t> tie_order = random_permutation(part.genres.size(), random);
+    const std::vector<std::size_t> tie_order = random_permutation(part.types.size(), random);
     const std::vector<std::size_t> targets = largest_remainder(seats, weights, tie_order);
 
     // Step 3: can they be met? A maximum flow on the part's own network says.
-    std::vector<std::vector<bool>> admits(part.genres.size(),
+    std::vector<std::vector<bool>> admits(part.types.size(),
                                           std::vector<bool>(part.classes.size()));
-    for (std::size_t i = 0; i < part.genres.size(); ++i) {
+    for (std::size_t i = 0; i < part.types.size(); ++i) {
       for (std::size_t j = 0; j < part.classes.size(); ++j) {
-        admits[i][j] = classes.admits[part.genres[i]][part.classes[j]];
+        admits[i][j] = classes.admits[part.types[i]][part.classes[j]];
       }
     }
-    GenreFlow flow(admits);
+    TypeShareFlow flow(admits);
     if (flow.maximise(targets, sizes) == seats) {
-      for (std::size_t i = 0; i < part.genres.size(); ++i) {
-        result.per_genre[part.genres[i]] = targets[i];
-        result.part_of_genre[part.genres[i]] = parts_done;
+      for (std::size_t i = 0; i < part.types.size(); ++i) {
+        result.per_type[part.types[i]] = targets[i];
+        result.part_of_type[part.types[i]] = parts_done;
       }
       for (const std::size_t k : part.classes) result.part_of_class[k] = parts_done;
       ++parts_done;
       continue;
     }
-    // The blocking genres are a proper, non-empty subset, and the classes they admit a proper
-    // subset (every class of a part is admitted by one of its genres), so both halves are
+    // The blocking types are a proper, non-empty subset, and the classes they admit a proper
+    // subset (every class of a part is admitted by one of its types), so both halves are
     // smaller and the splitting ends.
-    const std::vector<bool> blocking = flow.blocking_genres();
+    const std::vector<bool> blocking = flow.blocking_types();
     Part blocked, rest;
-    for (std::size_t i = 0; i < part.genres.size(); ++i) {
-      (blocking[i] ? blocked : rest).genres.push_back(part.genres[i]);
+    for (std::size_t i = 0; i < part.types.size(); ++i) {
+      (blocking[i] ? blocked : rest).types.push_back(part.types[i]);
     }
     for (std::size_t j = 0; j < part.classes.size(); ++j) {
       bool admitted = false;
-      for (std::size_t i = 0; i < part.genres.size(); ++i) admitted |= blocking[i] && admits[i][j];
+      for (std::size_t i = 0; i < part.types.size(); ++i) admitted |= blocking[i] && admits[i][j];
       (admitted ? blocked : rest).classes.push_back(part.classes[j]);
     }
-    UR_CHECK(!blocked.genres.empty() && !rest.genres.empty(), "a proper split of the genres");
+    UR_CHECK(!blocked.types.empty() && !rest.types.empty(), "a proper split of the types");
     pending.push_back(std::move(rest));
     pending.push_back(std::move(blocked));  // the most constrained first
   }
@@ -117,7 +117,7 @@ Targets feasible_targets(std::span<const CityGenre> genres, const BuildingClasse
 
 }  // namespace
 
-bool GenreRules::admits(double height_m, double footprint_area_m2) const {
+bool TypeRules::admits(double height_m, double footprint_area_m2) const {
   const auto within = [](double value, const std::optional<double>& low,
                          const std::optional<double>& high) {
     return (!low || value >= *low) && (!high || value < *high);
@@ -128,17 +128,17 @@ bool GenreRules::admits(double height_m, double footprint_area_m2) const {
 
 std::vector<std::size_t> largest_remainder(std::size_t seats, std::span<const double> weights,
                                            std::span<const std::size_t> tie_order) {
-  UR_CHECK(tie_order.size() == weights.size(), "one tie rank per party");
+  UR_CHECK_EQ(tie_order.size(), weights.size(), "one tie rank per party");
   std::vector<std::size_t> result(weights.size(), 0);
   if (weights.empty()) return result;
   const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
-  UR_CHECK(total > 0, "positive weights");
+  UR_CHECK_GT(total, 0, "positive weights");
 
   // Whole parts of the quotas, then the seats left over to the largest fractional parts.
   std::vector<long long> remainder_rank(weights.size());
   std::size_t given = 0;
   for (std::size_t i = 0; i < weights.size(); ++i) {
-    UR_CHECK(weights[i] > 0, "positive weights");
+    UR_CHECK_GT(weights[i], 0, "positive weights");
     const double quota = static_cast<double>(seats) * weights[i] / total;
     const double whole = std::floor(quota);
     result[i] = static_cast<std::size_t>(whole);
@@ -161,37 +161,37 @@ std::vector<std::size_t> largest_remainder(std::size_t seats, std::span<const do
 }
 
 CityAssignment assign_city(std::span<const CityBuilding> buildings,
-                           std::span<const CityGenre> genres, std::uint64_t seed) {
+                           std::span<const CityTypeShare> types, std::uint64_t seed) {
   double percent_sum = 0;
-  for (std::size_t g = 0; g < genres.size(); ++g) {
-    UR_CHECK(genres[g].percent > 0 && genres[g].percent <= 100, "percent in (0, 100]");
-    percent_sum += genres[g].percent;
+  for (std::size_t g = 0; g < types.size(); ++g) {
+    UR_CHECK(types[g].percent > 0 && types[g].percent <= 100, "percent in (0, 100]");
+    percent_sum += types[g].percent;
     for (std::size_t h = 0; h < g; ++h) {
-      UR_CHECK(genres[g].genre != genres[h].genre, "each genre listed once");
+      UR_CHECK_NE(types[g].type, types[h].type, "each type listed once");
     }
   }
-  UR_CHECK(genres.empty() || std::abs(percent_sum - 100) <= 1e-6, "percentages sum to 100");
+  UR_CHECK(types.empty() || std::abs(percent_sum - 100) <= 1e-6, "percentages sum to 100");
 
   SplitMix64 random(seed);
   CityAssignment result;
-  result.genre_of_building.assign(buildings.size(), std::nullopt);
-  result.random_count.assign(genres.size(), 0);
+  result.type_of_building.assign(buildings.size(), std::nullopt);
+  result.random_count.assign(types.size(), 0);
 
-  // Step 1: explicit genres stay; the pool's buildings are grouped by the genres admitting
+  // Step 1: explicit types stay; the pool's buildings are grouped by the types admitting
   // them (in order of first appearance, so the classes do not depend on anything but input).
   BuildingClasses classes;
-  classes.admits.assign(genres.size(), {});
+  classes.admits.assign(types.size(), {});
   std::map<std::vector<bool>, std::size_t> class_of_admitters;
   for (std::size_t b = 0; b < buildings.size(); ++b) {
     const CityBuilding& building = buildings[b];
-    if (building.explicit_genre) {
-      result.genre_of_building[b] = building.explicit_genre;
+    if (building.explicit_type) {
+      result.type_of_building[b] = building.explicit_type;
       ++result.explicit_count;
       continue;
     }
-    std::vector<bool> admitters(genres.size());
-    for (std::size_t g = 0; g < genres.size(); ++g) {
-      admitters[g] = genres[g].rules.admits(building.height_m, building.footprint_area_m2);
+    std::vector<bool> admitters(types.size());
+    for (std::size_t g = 0; g < types.size(); ++g) {
+      admitters[g] = types[g].rules.admits(building.height_m, building.footprint_area_m2);
     }
     if (std::find(admitters.begin(), admitters.end(), true) == admitters.end()) {
       ++result.eligible_for_none;
@@ -200,37 +200,37 @@ CityAssignment assign_city(std::span<const CityBuilding> buildings,
     const auto [it, inserted] = class_of_admitters.emplace(admitters, classes.members.size());
     if (inserted) {
       classes.members.emplace_back();
-      for (std::size_t g = 0; g < genres.size(); ++g) classes.admits[g].push_back(admitters[g]);
+      for (std::size_t g = 0; g < types.size(); ++g) classes.admits[g].push_back(admitters[g]);
     }
     classes.members[it->second].push_back(b);
   }
   if (classes.members.empty()) return result;
 
-  // Steps 2 and 3: targets the rules allow; a genre keeps to the classes of its own part.
-  const Targets targets = feasible_targets(genres, classes, random);
+  // Steps 2 and 3: targets the rules allow; a type keeps to the classes of its own part.
+  const Targets targets = feasible_targets(types, classes, random);
   const std::size_t class_count = classes.members.size();
   std::vector<std::vector<bool>> admits = classes.admits;
-  for (std::size_t g = 0; g < genres.size(); ++g) {
+  for (std::size_t g = 0; g < types.size(); ++g) {
     for (std::size_t k = 0; k < class_count; ++k) {
-      admits[g][k] = admits[g][k] && targets.part_of_genre[g] == targets.part_of_class[k];
+      admits[g][k] = admits[g][k] && targets.part_of_type[g] == targets.part_of_class[k];
     }
   }
   std::vector<std::size_t> remaining(class_count);
   for (std::size_t k = 0; k < class_count; ++k) remaining[k] = classes.members[k].size();
-  GenreFlow flow(admits);
-  UR_CHECK(flow.maximise(targets.per_genre, remaining) ==
-               std::accumulate(remaining.begin(), remaining.end(), std::size_t{0}),
-           "the parts' targets can be met together");
+  TypeShareFlow flow(admits);
+  UR_CHECK_EQ(flow.maximise(targets.per_type, remaining),
+              std::accumulate(remaining.begin(), remaining.end(), std::size_t{0}),
+              "the parts' targets can be met together");
 
-  // Step 4: most constrained genres first, each drawing uniformly among the unassigned
-  // buildings it admits; a class whose use would strand a later genre is skipped.
-  std::vector<std::size_t> admitted_count(genres.size(), 0);
-  for (std::size_t g = 0; g < genres.size(); ++g) {
+  // Step 4: most constrained types first, each drawing uniformly among the unassigned
+  // buildings it admits; a class whose use would strand a later type is skipped.
+  std::vector<std::size_t> admitted_count(types.size(), 0);
+  for (std::size_t g = 0; g < types.size(); ++g) {
     for (std::size_t k = 0; k < class_count; ++k) {
       if (admits[g][k]) admitted_count[g] += classes.members[k].size();
     }
   }
-  std::vector<std::size_t> draw_order(genres.size());
+  std::vector<std::size_t> draw_order(types.size());
   std::iota(draw_order.begin(), draw_order.end(), std::size_t{0});
   std::stable_sort(draw_order.begin(), draw_order.end(), [&](std::size_t a, std::size_t b) {
     return admitted_count[a] < admitted_count[b];
@@ -238,12 +238,12 @@ CityAssignment assign_city(std::span<const CityBuilding> buildings,
   std::vector<std::vector<std::size_t>> unassigned = classes.members;
   for (const std::size_t g : draw_order) {
     std::vector<bool> skipped(class_count, false);
-    for (std::size_t drawn = 0; drawn < targets.per_genre[g];) {
+    for (std::size_t drawn = 0; drawn < targets.per_type[g];) {
       std::size_t candidates = 0;
       for (std::size_t k = 0; k < class_count; ++k) {
         if (admits[g][k] && !skipped[k]) candidates += unassigned[k].size();
       }
-      UR_CHECK(candidates > 0, "a genre with a met target has buildings to draw from");
+      UR_CHECK_GT(candidates, 0, "a type with a met target has buildings to draw from");
       std::uint64_t pick = random.below(candidates);
       std::size_t k = 0;
       while (!admits[g][k] || skipped[k] || pick >= unassigned[k].size()) {
@@ -258,7 +258,7 @@ CityAssignment assign_city(std::span<const CityBuilding> buildings,
       const std::size_t building = members[pick];
       members[pick] = members.back();
       members.pop_back();
-      result.genre_of_building[building] = genres[g].genre;
+      result.type_of_building[building] = types[g].type;
       ++result.random_count[g];
       ++drawn;
     }

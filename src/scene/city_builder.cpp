@@ -43,14 +43,14 @@ void require_below(const std::optional<Located<double>>& low, const char* low_na
   }
 }
 
-GenreRules rules_of(const CityGenreDescription& genre) {
-  GenreRules rules;
-  rules.min_height_m = bound(genre.min_height_m, "min_height_m", "metres");
-  rules.max_height_m = bound(genre.max_height_m, "max_height_m", "metres");
-  rules.min_footprint_m2 = bound(genre.min_footprint_m2, "min_footprint_m2", "square metres");
-  rules.max_footprint_m2 = bound(genre.max_footprint_m2, "max_footprint_m2", "square metres");
-  require_below(genre.min_height_m, "min_height_m", genre.max_height_m, "max_height_m");
-  require_below(genre.min_footprint_m2, "min_footprint_m2", genre.max_footprint_m2,
+TypeRules rules_of(const CityTypeShareDescription& type) {
+  TypeRules rules;
+  rules.min_height_m = bound(type.min_height_m, "min_height_m", "metres");
+  rules.max_height_m = bound(type.max_height_m, "max_height_m", "metres");
+  rules.min_footprint_m2 = bound(type.min_footprint_m2, "min_footprint_m2", "square metres");
+  rules.max_footprint_m2 = bound(type.max_footprint_m2, "max_footprint_m2", "square metres");
+  require_below(type.min_height_m, "min_height_m", type.max_height_m, "max_height_m");
+  require_below(type.min_footprint_m2, "min_footprint_m2", type.max_footprint_m2,
                 "max_footprint_m2");
   return rules;
 }
@@ -63,25 +63,25 @@ std::string readable_sum(double sum) {
   return text;
 }
 
-// <cityConfiguration>'s genres, checked: known types, each once, perc in (0, 100] summing to
-// 100, sound rules.
-std::vector<CityGenre> city_genres(const CityConfigurationDescription& city,
-                                   const materials::BuildingTypeRegistry& types) {
-  if (city.genres.empty()) {
+// <cityConfiguration>'s building types and their shares, checked: known types, each once, perc
+// in (0, 100] summing to 100, sound rules.
+std::vector<CityTypeShare> city_types(const CityConfigurationDescription& city,
+                                      const materials::BuildingTypeRegistry& registry) {
+  if (city.types.empty()) {
     throw InputError(city.where,
                      "<cityConfiguration>: expected at least one <building_genre> child");
   }
-  std::vector<CityGenre> genres;
+  std::vector<CityTypeShare> shares;
   std::map<std::uint16_t, FileLocation> first_listed;
   double percent_sum = 0;
-  for (const CityGenreDescription& description : city.genres) {
+  for (const CityTypeShareDescription& description : city.types) {
     const materials::BuildingTypeId type =
-        types.require(description.genre.value, description.genre.where, description.genre.label);
+        registry.require(description.type.value, description.type.where, description.type.label);
     if (const auto [it, inserted] = first_listed.emplace(type.index, description.where);
         !inserted) {
-      throw InputError(description.genre.where,
-                       description.genre.label +
-                           ": duplicate genre in <cityConfiguration> (first at " +
+      throw InputError(description.type.where,
+                       description.type.label +
+                           ": duplicate building type in <cityConfiguration> (first at " +
                            it->second.to_string() + "); list each building type once");
     }
     const Located<double>& perc = description.perc;
@@ -89,7 +89,7 @@ std::vector<CityGenre> city_genres(const CityConfigurationDescription& city,
       throw InputError(perc.where, perc.label + ": perc must be within (0, 100] percent");
     }
     percent_sum += perc.value;
-    genres.push_back({type.index, perc.value, rules_of(description)});
+    shares.push_back({type.index, perc.value, rules_of(description)});
   }
   if (std::abs(percent_sum - 100) > kPercentSumTolerance) {
     throw InputError(city.where, "<cityConfiguration>: the percentages sum to " +
@@ -97,7 +97,7 @@ std::vector<CityGenre> city_genres(const CityConfigurationDescription& city,
                                      "; they must sum to 100 (within 1e-6; they are not "
                                      "normalised)");
   }
-  return genres;
+  return shares;
 }
 
 std::uint64_t fresh_seed() {
@@ -112,24 +112,24 @@ bool uses_building_types(const SceneDescription& description) {
   if (description.building_list || description.city_configuration) return true;
   if (!description.buildings) return false;
   for (const BuildingDescription& building : description.buildings->buildings) {
-    if (building.genre) return true;
+    if (building.type) return true;
   }
   return false;
 }
 
 void assign_building_types(const SceneDescription& description,
-                           const materials::BuildingTypeRegistry& types, Scene& scene,
+                           const materials::BuildingTypeRegistry& registry, Scene& scene,
                            std::vector<std::string>* warnings) {
   const std::size_t described = description.buildings ? description.buildings->buildings.size() : 0;
-  UR_CHECK(described <= scene.buildings.size(), "the scene's buildings come from its description");
+  UR_CHECK_LE(described, scene.buildings.size(), "the scene's buildings come from its description");
   std::vector<std::optional<ExplicitType>> explicit_types(scene.buildings.size());
-  scene.building_types = &types;
+  scene.building_types = &registry;
 
   // Step 1: genre= on <building>.
   for (std::size_t i = 0; i < described; ++i) {
-    if (const auto& genre = description.buildings->buildings[i].genre) {
-      explicit_types[i] = ExplicitType{types.require(genre->value, genre->where, genre->label),
-                                       genre->where, genre->label};
+    if (const auto& type = description.buildings->buildings[i].type) {
+      explicit_types[i] = ExplicitType{registry.require(type->value, type->where, type->label),
+                                       type->where, type->label};
     }
   }
 
@@ -153,16 +153,16 @@ void assign_building_types(const SceneDescription& description,
                                              it->second.to_string() + ")");
       }
       const materials::BuildingTypeId type =
-          types.require(entry.genre.value, entry.genre.where, entry.genre.label);
+          registry.require(entry.type.value, entry.type.where, entry.type.label);
       std::optional<ExplicitType>& chosen = explicit_types[found->second];
       if (chosen && !(chosen->type == type)) {
-        throw InputError(entry.genre.where, entry.genre.label + ": building " + id_text +
-                                                " already has building type " +
-                                                types.type(chosen->type).name + " from " +
-                                                chosen->label + " at " + chosen->where.to_string() +
-                                                "; give each building one type");
+        throw InputError(entry.type.where, entry.type.label + ": building " + id_text +
+                                               " already has building type " +
+                                               registry.type(chosen->type).name + " from " +
+                                               chosen->label + " at " + chosen->where.to_string() +
+                                               "; give each building one type");
       }
-      chosen = ExplicitType{type, entry.genre.where, entry.genre.label};
+      chosen = ExplicitType{type, entry.type.where, entry.type.label};
     }
   }
 
@@ -170,17 +170,17 @@ void assign_building_types(const SceneDescription& description,
   std::vector<CityBuilding> city_buildings;
   for (std::size_t i = 0; i < scene.buildings.size(); ++i) {
     const Building& building = scene.buildings[i];
-    std::optional<std::size_t> explicit_genre;
-    if (explicit_types[i]) explicit_genre = explicit_types[i]->type.index;
+    std::optional<std::size_t> explicit_type;
+    if (explicit_types[i]) explicit_type = explicit_types[i]->type.index;
     city_buildings.push_back(
-        {building.height_m, std::abs(signed_area(building.footprint_m)), explicit_genre});
+        {building.height_m, std::abs(signed_area(building.footprint_m)), explicit_type});
   }
   std::vector<std::optional<std::size_t>> type_of_building(scene.buildings.size());
   for (std::size_t i = 0; i < scene.buildings.size(); ++i) {
-    type_of_building[i] = city_buildings[i].explicit_genre;
+    type_of_building[i] = city_buildings[i].explicit_type;
   }
   if (const auto& city = description.city_configuration) {
-    const std::vector<CityGenre> genres = city_genres(*city, types);
+    const std::vector<CityTypeShare> shares = city_types(*city, registry);
     CityAssignmentReport report;
     if (city->seed) {
       report.seed = city->seed->value;
@@ -192,18 +192,17 @@ void assign_building_types(const SceneDescription& description,
       report.seed = fresh_seed();
       report.seed_source = CitySeedSource::random_device;
     }
-    const CityAssignment assignment = assign_city(city_buildings, genres, report.seed);
-    type_of_building = assignment.genre_of_building;
-    for (std::size_t g = 0; g < genres.size(); ++g) {
-      report.genres.push_back(
-          {materials::BuildingTypeId{static_cast<std::uint16_t>(genres[g].genre)},
-           genres[g].percent, assignment.random_count[g]});
+    const CityAssignment assignment = assign_city(city_buildings, shares, report.seed);
+    type_of_building = assignment.type_of_building;
+    for (std::size_t g = 0; g < shares.size(); ++g) {
+      report.types.push_back({materials::BuildingTypeId{static_cast<std::uint16_t>(shares[g].type)},
+                              shares[g].percent, assignment.random_count[g]});
     }
     report.explicitly_typed = assignment.explicit_count;
-    report.without_eligible_genre = assignment.eligible_for_none;
-    if (report.without_eligible_genre > 0 && warnings) {
+    report.without_eligible_type = assignment.eligible_for_none;
+    if (report.without_eligible_type > 0 && warnings) {
       warnings->push_back(city->where.to_string() + ": <cityConfiguration>: " +
-                          std::to_string(report.without_eligible_genre) + " of " +
+                          std::to_string(report.without_eligible_type) + " of " +
                           std::to_string(scene.buildings.size() - report.explicitly_typed) +
                           " buildings meet the rules of no <building_genre> and keep no "
                           "building type");
@@ -217,7 +216,7 @@ void assign_building_types(const SceneDescription& description,
     Building& building = scene.buildings[i];
     building.building_type =
         materials::BuildingTypeId{static_cast<std::uint16_t>(*type_of_building[i])};
-    const materials::BuildingType& type = types.type(*building.building_type);
+    const materials::BuildingType& type = registry.type(*building.building_type);
     const BuildingDescription* written =
         i < described ? &description.buildings->buildings[i] : nullptr;
     if (!written || !written->material) building.wall_material = type.base_material;

@@ -22,10 +22,10 @@ bool uses_building_types(const SceneDescription& description);
 // `scene.buildings` must be those built from `description`, in order: its <building>
 // children first, then the QUIC buildings. Throws InputError for unknown type names, ids of
 // no building, conflicting or repeated assignments, bad percentages and rules. Appends a
-// warning when some buildings are admitted by no genre's rules. Sets scene.building_types
+// warning when some buildings are admitted by no type's rules. Sets scene.building_types
 // to &types, which must outlive the scene.
 void assign_building_types(const SceneDescription& description,
-                           const materials::BuildingTypeRegistry& types, Scene& scene,
+                           const materials::BuildingTypeRegistry& registry, Scene& scene,
                            std::vector<std::string>* warnings);
 
 }  // namespace urbanray::scene

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/angles.h"
 #include "core/input_error.h"
 #include "scene/number_parsing.h"
 
@@ -78,7 +79,7 @@ Vec2 unit_direction_deg(double angle_deg) {
   if (turn_deg == 90.0) return {0, 1};
   if (turn_deg == 180.0) return {-1, 0};
   if (turn_deg == 270.0) return {0, -1};
-  const double angle_rad = angle_deg * std::numbers::pi / 180.0;
+  const double angle_rad = radians(angle_deg);
   return {std::cos(angle_rad), std::sin(angle_rad)};
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/file_location.h"
+#include "core/physics_settings.h"
 #include "core/vec.h"
 #include "materials/building_type.h"
 #include "materials/material_catalog.h"
@@ -41,22 +42,6 @@ struct Settings {
   // One element per material of each patch's layout (windows) rather than one per patch (the
   // thesis' -atex); `urbanray run --material-detail` overrides it.
   bool material_detail = false;
-};
-
-// How `urbanray run` samples and models the physics (<physics>); the command line may override
-// each value. docs/physics.md describes the models.
-enum class DiffuseSky : std::uint8_t { perez, isotropic };
-enum class BelowHorizonMiss : std::uint8_t { ground, sky };  // what a ray lost sideways stands for
-
-struct PhysicsSettings {
-  int sample_grid_n = 4;    // N x N sample points per patch
-  int rays_per_point = 64;  // hemisphere rays per sample point
-  int sensor_rays = 4096;   // rays per sensor plane
-  DiffuseSky sky = DiffuseSky::perez;
-  BelowHorizonMiss below_horizon = BelowHorizonMiss::ground;
-  int spin_up_days = 1;  // repeats of the first day before the period
-  double indoor_temperature_C = 20.0;
-  std::optional<double> deep_soil_temperature_C;  // default: the period's mean air temperature
 };
 
 // The ground: an axis-aligned rectangle at z = 0; building footprints are cut out of it.
@@ -113,7 +98,7 @@ enum class CitySeedSource : std::uint8_t {
   random_device,       // neither given: a fresh seed each run, as in the thesis
 };
 
-struct CityGenreCount {
+struct CityTypeCount {
   materials::BuildingTypeId type;
   double percent = 0.0;       // as written
   std::size_t buildings = 0;  // buildings given this type at random
@@ -122,9 +107,9 @@ struct CityGenreCount {
 struct CityAssignmentReport {
   std::uint64_t seed = 0;  // the seed the draw used; writing it as seed="..." repeats the city
   CitySeedSource seed_source = CitySeedSource::city_configuration;
-  std::vector<CityGenreCount> genres;      // in <cityConfiguration> order
-  std::size_t explicitly_typed = 0;        // buildings typed by genre= or <buildingList>
-  std::size_t without_eligible_genre = 0;  // admitted by no genre's rules: left without a type
+  std::vector<CityTypeCount> types;       // in <cityConfiguration> order
+  std::size_t explicitly_typed = 0;       // buildings typed by genre= or <buildingList>
+  std::size_t without_eligible_type = 0;  // admitted by no type's rules: left without a type
 };
 
 // A pinhole camera for `urbanray render` and `urbanray view` (--camera NAME).
@@ -143,7 +128,7 @@ struct Scene {
   std::filesystem::path source_path;  // the scene file, for resolving relative paths
   Location location;
   Settings settings;
-  PhysicsSettings physics;
+  PhysicsSettings physics;  // <physics> (core/physics_settings.h); the command line may override it
   std::optional<sky::SimulationPeriod> period;  // <time>
   std::optional<sky::WeatherSource> weather;    // <weather>
   std::optional<Ground> ground;

@@ -121,7 +121,7 @@ PhysicsSettings build_physics(const std::optional<PhysicsDescription>& descripti
   if (description->below_horizon) {
     physics.below_horizon =
         choice_of(*description->below_horizon, "below_horizon", {"ground", "sky"}) == 0
-            ? BelowHorizonMiss::ground
+            ? BelowHorizonMiss::ground_beyond_domain
             : BelowHorizonMiss::sky;
   }
   if (description->indoor_temperature_C) {

@@ -18,7 +18,7 @@ class BuildingTypeRegistry;
 namespace urbanray::scene {
 
 // Throws InputError at the offending element or attribute. Notes that are not errors (QUIC
-// canopies skipped, buildings no genre admits) are appended to `warnings` when it is given.
+// canopies skipped, buildings no type admits) are appended to `warnings` when it is given.
 // Building types (genre=, <buildingList>, <cityConfiguration>) are looked up in
 // `building_types`, or in BuildingTypeRegistry::standard() when it is null; the registry is
 // only consulted when the description names a type.

@@ -64,7 +64,7 @@ struct BuildingDescription {
   std::optional<Located<double>> x_m, y_m, length_m, width_m, rotation_deg;
   std::optional<Located<double>> base_height_m;
   std::optional<Located<std::string>> material, roof_material;
-  std::optional<Located<std::string>> genre;  // a building type's name
+  std::optional<Located<std::string>> type;  // a building type's name
   std::optional<PointListDescription<Vec2>> footprint;
 };
 
@@ -121,7 +121,7 @@ struct WeatherDescription {
 struct BuildingListEntryDescription {
   FileLocation where;
   Located<std::int64_t> id;
-  Located<std::string> genre;
+  Located<std::string> type;
 };
 
 struct BuildingListDescription {
@@ -130,9 +130,9 @@ struct BuildingListDescription {
 };
 
 // <cityConfiguration seed="7"><building_genre perc="12.5" min_height_m="40">Name</...>...
-struct CityGenreDescription {
+struct CityTypeShareDescription {
   FileLocation where;
-  Located<std::string> genre;
+  Located<std::string> type;
   Located<double> perc;
   std::optional<Located<double>> min_height_m, max_height_m, min_footprint_m2, max_footprint_m2;
 };
@@ -140,7 +140,7 @@ struct CityGenreDescription {
 struct CityConfigurationDescription {
   FileLocation where;
   std::optional<Located<std::uint64_t>> seed;
-  std::vector<CityGenreDescription> genres;
+  std::vector<CityTypeShareDescription> types;
 };
 
 struct SceneDescription {

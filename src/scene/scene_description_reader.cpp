@@ -166,7 +166,7 @@ BuildingDescription read_building(const XmlFile& source, pugi::xml_node node) {
   building.base_height_m = reader.optional_attribute<double>("base_height_m");
   building.material = reader.optional_attribute<std::string>("material");
   building.roof_material = reader.optional_attribute<std::string>("roof_material");
-  building.genre = reader.optional_attribute<std::string>("genre");
+  building.type = reader.optional_attribute<std::string>("genre");
   const auto footprint = reader.optional_child("footprint");
   reader.finish();
   building.label = xml_attribute_label("building", "id", building.id.text);
@@ -191,7 +191,7 @@ BuildingsDescription read_buildings(const XmlFile& source, pugi::xml_node node) 
 }
 
 // The text of a <building_genre>: a building type's name, blanks around it dropped.
-Located<std::string> read_genre_name(const XmlFile& source, XmlElementReader& reader) {
+Located<std::string> read_type_name(const XmlFile& source, XmlElementReader& reader) {
   const std::vector<XmlTextSpan> spans = reader.text();
   reader.finish();
   Located<std::string> name;
@@ -225,10 +225,10 @@ BuildingListDescription read_building_list(const XmlFile& source, pugi::xml_node
     BuildingListEntryDescription entry;
     entry.where = entry_reader.location();
     entry.id = entry_reader.required_attribute<std::int64_t>("id");
-    const pugi::xml_node genre = entry_reader.required_child("building_genre");
+    const pugi::xml_node type = entry_reader.required_child("building_genre");
     entry_reader.finish();
-    XmlElementReader genre_reader(source, genre);
-    entry.genre = read_genre_name(source, genre_reader);
+    XmlElementReader type_reader(source, type);
+    entry.type = read_type_name(source, type_reader);
     list.buildings.push_back(std::move(entry));
   }
   return list;
@@ -242,16 +242,16 @@ CityConfigurationDescription read_city_configuration(const XmlFile& source, pugi
   const auto children = reader.children("building_genre");
   reader.finish();
   for (const pugi::xml_node child : children) {
-    XmlElementReader genre_reader(source, child);
-    CityGenreDescription genre;
-    genre.where = genre_reader.location();
-    genre.perc = genre_reader.required_attribute<double>("perc");
-    genre.min_height_m = genre_reader.optional_attribute<double>("min_height_m");
-    genre.max_height_m = genre_reader.optional_attribute<double>("max_height_m");
-    genre.min_footprint_m2 = genre_reader.optional_attribute<double>("min_footprint_m2");
-    genre.max_footprint_m2 = genre_reader.optional_attribute<double>("max_footprint_m2");
-    genre.genre = read_genre_name(source, genre_reader);
-    city.genres.push_back(std::move(genre));
+    XmlElementReader type_reader(source, child);
+    CityTypeShareDescription type;
+    type.where = type_reader.location();
+    type.perc = type_reader.required_attribute<double>("perc");
+    type.min_height_m = type_reader.optional_attribute<double>("min_height_m");
+    type.max_height_m = type_reader.optional_attribute<double>("max_height_m");
+    type.min_footprint_m2 = type_reader.optional_attribute<double>("min_footprint_m2");
+    type.max_footprint_m2 = type_reader.optional_attribute<double>("max_footprint_m2");
+    type.type = read_type_name(source, type_reader);
+    city.types.push_back(std::move(type));
   }
   return city;
 }

@@ -17,7 +17,7 @@ class BuildingTypeRegistry;
 namespace urbanray::scene {
 
 // Throws urbanray::InputError ("file:line:col: <element attr="value">: ...") on bad input.
-// Warnings (QUIC canopies skipped, buildings no genre admits) go to stderr.
+// Warnings (QUIC canopies skipped, buildings no type admits) go to stderr.
 Scene load_scene(const std::filesystem::path& scene_xml);
 // The same, with warnings appended to `warnings` instead of printed.
 Scene load_scene(const std::filesystem::path& scene_xml, std::vector<std::string>& warnings);

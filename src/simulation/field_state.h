@@ -75,9 +75,9 @@ class FieldState {
 
   template <typename T>
   Storage<T>& storage(Field<T> field) {
-    UR_CHECK(field.index < fields_.size(), "the field was registered with this state");
+    UR_CHECK_LT(field.index, fields_.size(), "the field was registered with this state");
     StorageBase& base = *fields_[field.index];
-    UR_CHECK(base.type() == typeid(T), "the field's handle has its type");
+    UR_CHECK_EQ(base.type(), typeid(T), "the field's handle has its type");
     return static_cast<Storage<T>&>(base);
   }
 

@@ -17,8 +17,8 @@ Simulation::Simulation(const mesh::Mesh& mesh, std::size_t element_count,
       step_s_(step_s),
       spin_up_steps_(spin_up_steps),
       state_(element_count) {
-  UR_CHECK(step_s > 0.0, "a positive step");
-  UR_CHECK(spin_up_steps <= forcing_.size(), "spin-up steps are steps of the forcing");
+  UR_CHECK_GT(step_s, 0.0, "a positive step");
+  UR_CHECK_LE(spin_up_steps, forcing_.size(), "spin-up steps are steps of the forcing");
 }
 
 void Simulation::run(const std::function<void(std::size_t, std::size_t)>& progress) {

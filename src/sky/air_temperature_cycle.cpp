@@ -27,7 +27,7 @@ void validate(const DailyTemperatureCycle& cycle) {
 
 double air_temperature_C(const DailyTemperatureCycle& cycle, double hour_of_day) {
   UR_CHECK(std::isfinite(hour_of_day), "finite hour");
-  UR_CHECK(cycle.hour_of_min < cycle.hour_of_max, "validated cycle");
+  UR_CHECK_LT(cycle.hour_of_min, cycle.hour_of_max, "validated cycle");
   const double range = cycle.max_C - cycle.min_C;
   double t = std::fmod(hour_of_day, 24.0);
   if (t < 0.0) t += 24.0;

@@ -6,14 +6,13 @@
 #include <numbers>
 #include <string>
 
+#include "core/angles.h"
 #include "core/check.h"
 #include "core/input_error.h"
 #include "core/number_format.h"
 
 namespace urbanray::sky {
-namespace {
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-}  // namespace
+namespace {}  // namespace
 
 double eccentricity_correction(int day_of_year) {
   UR_CHECK(day_of_year >= 1 && day_of_year <= 366, "day of year in 1..366");
@@ -31,8 +30,8 @@ double relative_air_mass(double zenith_deg) {
   UR_CHECK(std::isfinite(zenith_deg) && zenith_deg >= 0.0, "zenith is a finite angle >= 0");
   if (zenith_deg > 90.0) return std::numeric_limits<double>::infinity();
   // Kasten & Young (1989), their approximation formula.
-  return 1.0 /
-         (std::cos(zenith_deg * kDegToRad) + 0.50572 * std::pow(96.07995 - zenith_deg, -1.6364));
+  return 1.0 / (std::cos(zenith_deg * kRadiansPerDegree) +
+                0.50572 * std::pow(96.07995 - zenith_deg, -1.6364));
 }
 
 void validate(const ClearSkyParameters& parameters) {
@@ -53,7 +52,7 @@ ClearSkyIrradiance ineichen_perez_clear_sky(double zenith_deg, int day_of_year,
   ClearSkyIrradiance result;
   if (zenith_deg >= 90.0) return result;  // sun at or below the horizon
   const double zenith = std::max(zenith_deg, 0.0);
-  const double cos_z = std::cos(zenith * kDegToRad);
+  const double cos_z = std::cos(zenith * kRadiansPerDegree);
   const double i0 = extraterrestrial_normal_irradiance_W_m2(day_of_year);
   const double am = relative_air_mass(zenith);
   const double h = parameters.elevation_m;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/angles.h"
 #include "core/check.h"
 #include "sky/clear_sky.h"
 
@@ -27,7 +28,7 @@ IrradianceSplit split_global_erbs(double ghi_W_m2, double zenith_deg, int day_of
     split.dhi_W_m2 = std::max(ghi_W_m2, 0.0);
     return split;
   }
-  const double cos_z = std::cos(zenith_deg * std::numbers::pi / 180.0);
+  const double cos_z = std::cos(radians(zenith_deg));
   const double e0_horizontal = extraterrestrial_normal_irradiance_W_m2(day_of_year) * cos_z;
   split.clearness_index = std::clamp(ghi_W_m2 / e0_horizontal, 0.0, 1.0);
   // Beam from the (clamped) clearness, diffuse as the remainder: the two agree with

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/angles.h"
 #include "core/input_error.h"
 #include "core/number_format.h"
 #include "sky/air_temperature_cycle.h"
@@ -73,7 +74,7 @@ ForcingStep from_record(const Site& site, const LocalDateTime& time, double step
   const SolarPosition sun = sun_at(site, step.sun_time, step.air_temperature_C, pressure_mbar);
   step.sun_zenith_deg = sun.apparent_zenith_deg;
   step.sun_azimuth_deg = sun.azimuth_deg;
-  const double cos_zenith = std::max(0.0, std::cos(step.sun_zenith_deg * kPi / 180.0));
+  const double cos_zenith = std::max(0.0, std::cos(radians(step.sun_zenith_deg)));
 
   const auto& ghi = record.global_horizontal_W_m2;
   const auto& dni = record.direct_normal_W_m2;

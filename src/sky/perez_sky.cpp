@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/angles.h"
 #include "core/check.h"
 #include "sky/clear_sky.h"
 
@@ -12,7 +13,6 @@ namespace urbanray::sky {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDegToRad = kPi / 180.0;
 
 // Perez, Seals & Michalsky (1993), Table 1 (with the 1993 erratum): per clearness bin,
 // a1 a2 a3 a4, b1..b4, c1..c4, d1..d4, e1..e4.
@@ -54,15 +54,15 @@ double projected_ring_weight(double zeta0_rad, double zeta1_rad) {
 }  // namespace
 
 double perez_sky_clearness(double dhi_W_m2, double dni_W_m2, double sun_zenith_deg) {
-  UR_CHECK(dhi_W_m2 > 0.0, "sky clearness needs a positive diffuse irradiance");
-  const double z = sun_zenith_deg * kDegToRad;
+  UR_CHECK_GT(dhi_W_m2, 0.0, "sky clearness needs a positive diffuse irradiance");
+  const double z = sun_zenith_deg * kRadiansPerDegree;
   const double kz3 = 1.041 * z * z * z;
   return ((dhi_W_m2 + std::max(dni_W_m2, 0.0)) / dhi_W_m2 + kz3) / (1.0 + kz3);
 }
 
 double perez_sky_brightness(double dhi_W_m2, double relative_air_mass,
                             double extraterrestrial_normal_W_m2) {
-  UR_CHECK(extraterrestrial_normal_W_m2 > 0.0, "positive extraterrestrial irradiance");
+  UR_CHECK_GT(extraterrestrial_normal_W_m2, 0.0, "positive extraterrestrial irradiance");
   return dhi_W_m2 * relative_air_mass / extraterrestrial_normal_W_m2;
 }
 
@@ -78,7 +78,7 @@ PerezCoefficients perez_all_weather_coefficients(double sky_clearness, double sk
                                                  double sun_zenith_deg) {
   const int bin = perez_clearness_bin(sky_clearness);
   const auto& k = kCoefficientTable[static_cast<std::size_t>(bin - 1)];
-  const double z = sun_zenith_deg * kDegToRad;
+  const double z = sun_zenith_deg * kRadiansPerDegree;
   const double delta = std::max(sky_brightness, kMinimumBrightness);
   // x = x1 + x2 Z + Delta (x3 + x4 Z), Perez et al. (1993).
   const auto linear = [&](std::size_t first) {
@@ -108,8 +108,8 @@ double perez_relative_radiance(const PerezCoefficients& p, double zeta_rad, doub
 }
 
 Vec3 direction_from_angles(double zenith_deg, double azimuth_deg) {
-  const double zenith = zenith_deg * kDegToRad;
-  const double azimuth = azimuth_deg * kDegToRad;
+  const double zenith = zenith_deg * kRadiansPerDegree;
+  const double azimuth = azimuth_deg * kRadiansPerDegree;
   return {std::sin(zenith) * std::sin(azimuth), std::sin(zenith) * std::cos(azimuth),
           std::cos(zenith)};
 }
@@ -124,7 +124,7 @@ std::vector<SkyPatch> tregenza_patches() {
     const double alt1 = band + 1 == kPatchesPerBand.size() ? 90.0 : alt0 + 12.0;
     const double width_deg = 360.0 / n;
     const double band_solid_angle =
-        2.0 * kPi * (std::sin(alt1 * kDegToRad) - std::sin(alt0 * kDegToRad));
+        2.0 * kPi * (std::sin(alt1 * kRadiansPerDegree) - std::sin(alt0 * kRadiansPerDegree));
     for (int j = 0; j < n; ++j) {
       SkyPatch patch;
       patch.altitude_min_deg = alt0;
@@ -138,7 +138,7 @@ std::vector<SkyPatch> tregenza_patches() {
       patches.push_back(patch);
     }
   }
-  UR_CHECK(patches.size() == 145, "Tregenza has 145 patches");
+  UR_CHECK_EQ(patches.size(), 145, "Tregenza has 145 patches");
   return patches;
 }
 
@@ -181,14 +181,14 @@ SkyRadiance SkyRadiance::perez(const PerezSkyInput& input) {
   for (int i = 0; i < kZenithCells; ++i) {
     const double zeta0 = i * d_zeta;
     const double weight = projected_ring_weight(zeta0, zeta0 + d_zeta) * d_phi;
-    const double zeta_deg = (zeta0 + 0.5 * d_zeta) / kDegToRad;
+    const double zeta_deg = (zeta0 + 0.5 * d_zeta) / kRadiansPerDegree;
     double ring = 0.0;
     for (int j = 0; j < kAzimuthCells; ++j) {
-      ring += sky.radiance_W_m2_sr(zeta_deg, (j + 0.5) * d_phi / kDegToRad);
+      ring += sky.radiance_W_m2_sr(zeta_deg, (j + 0.5) * d_phi / kRadiansPerDegree);
     }
     integral += ring * weight;
   }
-  UR_CHECK(integral > 0.0, "the Perez sky has positive radiance somewhere");
+  UR_CHECK_GT(integral, 0.0, "the Perez sky has positive radiance somewhere");
   sky.scale_W_m2_sr_ = input.dhi_W_m2 / integral;
   return sky;
 }
@@ -213,10 +213,10 @@ std::vector<double> SkyRadiance::patch_shares(const std::vector<SkyPatch>& patch
   for (std::size_t p = 0; p < patches.size(); ++p) {
     const SkyPatch& patch = patches[p];
     // In zenith terms: zeta from 90 - alt_max to 90 - alt_min.
-    const double zeta_top = (90.0 - patch.altitude_max_deg) * kDegToRad;
-    const double zeta_bottom = (90.0 - patch.altitude_min_deg) * kDegToRad;
-    const double phi0 = patch.azimuth_min_deg * kDegToRad;
-    const double d_phi = (patch.azimuth_max_deg - patch.azimuth_min_deg) * kDegToRad / kSub;
+    const double zeta_top = (90.0 - patch.altitude_max_deg) * kRadiansPerDegree;
+    const double zeta_bottom = (90.0 - patch.altitude_min_deg) * kRadiansPerDegree;
+    const double phi0 = patch.azimuth_min_deg * kRadiansPerDegree;
+    const double d_phi = (patch.azimuth_max_deg - patch.azimuth_min_deg) * kRadiansPerDegree / kSub;
     const double d_zeta = (zeta_bottom - zeta_top) / kSub;
     double sum = 0.0;
     for (int i = 0; i < kSub; ++i) {
@@ -226,9 +226,9 @@ std::vector<double> SkyRadiance::patch_shares(const std::vector<SkyPatch>& patch
         sum += scale_W_m2_sr_ * weight * kSub;
         continue;
       }
-      const double zeta_deg = (zeta0 + 0.5 * d_zeta) / kDegToRad;
+      const double zeta_deg = (zeta0 + 0.5 * d_zeta) / kRadiansPerDegree;
       for (int j = 0; j < kSub; ++j) {
-        const double phi_deg = (phi0 + (j + 0.5) * d_phi) / kDegToRad;
+        const double phi_deg = (phi0 + (j + 0.5) * d_phi) / kRadiansPerDegree;
         sum += radiance_W_m2_sr(zeta_deg, phi_deg) * weight;
       }
     }

@@ -13,9 +13,9 @@ double seconds_between(const LocalDateTime& a, const LocalDateTime& b) {
 }
 
 std::size_t SimulationPeriod::step_count() const {
-  UR_CHECK(step_min > 0.0, "a positive step");
+  UR_CHECK_GT(step_min, 0.0, "a positive step");
   const double span_s = seconds_between(start, end);
-  UR_CHECK(span_s >= 0.0, "the period ends at or after its start");
+  UR_CHECK_GE(span_s, 0.0, "the period ends at or after its start");
   // Julian days hold times to ~10 microseconds: round to the millisecond before flooring.
   const double steps = std::round(span_s * 1000.0) / 1000.0 / (step_min * 60.0);
   return static_cast<std::size_t>(std::floor(steps + 1e-9)) + 1;

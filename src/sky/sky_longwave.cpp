@@ -18,7 +18,7 @@ double energyplus_sky_emissivity(double dew_point_K, double opaque_sky_cover_ten
 
 double energyplus_sky_longwave_W_m2(double air_temperature_K, double dew_point_K,
                                     double opaque_sky_cover_tenths) {
-  UR_CHECK(air_temperature_K > 0.0, "air temperature is a positive kelvin");
+  UR_CHECK_GT(air_temperature_K, 0.0, "air temperature is a positive kelvin");
   return energyplus_sky_emissivity(dew_point_K, opaque_sky_cover_tenths) *
          black_body_exitance_W_m2(air_temperature_K);
 }

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "core/angles.h"
 #include "core/input_error.h"
 #include "core/number_format.h"
 #include "sky/delta_t.h"
@@ -15,9 +16,6 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kJ2000 = 2451545.0;  // JD of 2000-01-01 12:00 TT
-
-double radians(double degrees) { return degrees * kPi / 180.0; }
-double degrees(double radians) { return radians * 180.0 / kPi; }
 
 // Reduce an angle to [0, 360) (the paper's "limit to the range 0 to 360").
 double limit_degrees(double angle_deg) {

@@ -17,7 +17,7 @@ void add_pass(const render::Renderer& renderer, const ViewSource& source,
     return;
   }
   const FieldView field = source.field(view.mode, view.step, view.material_detail);
-  UR_CHECK(field.elements != nullptr, "a field view names its element table");
+  UR_CHECK_NE(field.elements, nullptr, "a field view names its element table");
   render::FieldSettings settings;
   settings.colour_map = field.colour_map;
   settings.range = field.range;

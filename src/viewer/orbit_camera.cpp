@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/angles.h"
 #include "core/check.h"
 
 namespace urbanray::viewer {
@@ -54,7 +55,7 @@ void OrbitCamera::pan(double d_right_m, double d_up_m) {
 }
 
 void OrbitCamera::zoom(double factor) {
-  UR_CHECK(factor > 0.0, "a zoom factor is positive");
+  UR_CHECK_GT(factor, 0.0, "a zoom factor is positive");
   distance_m_ = std::clamp(distance_m_ * factor, kMinDistance_m, kMaxDistance_m);
 }
 
@@ -73,7 +74,7 @@ void OrbitCamera::zoom_by_scroll(double steps) { zoom(std::pow(kZoomPerScrollSte
 
 double OrbitCamera::metres_per_pixel(int viewport_height_px) const {
   // The image plane at the target's depth is 2 d tan(fov / 2) high (pinhole camera).
-  const double half_fov_rad = 0.5 * fov_deg_ * std::numbers::pi / 180.0;
+  const double half_fov_rad = radians(0.5 * fov_deg_);
   return 2.0 * distance_m_ * std::tan(half_fov_rad) /
          static_cast<double>(std::max(viewport_height_px, 1));
 }

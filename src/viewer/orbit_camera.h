@@ -5,13 +5,14 @@
 
 #include <numbers>
 
+#include "core/angles.h"
 #include "core/vec.h"
 #include "render/camera.h"
 
 namespace urbanray::viewer {
 
 // Pitch stays inside +-89 degrees, so the view is never parallel to the up axis +z.
-inline constexpr double kMaxPitch_rad = 89.0 * std::numbers::pi / 180.0;
+inline constexpr double kMaxPitch_rad = radians(89.0);
 // Orbit speed of a mouse drag: a drag across 628 pixels turns the view by pi.
 inline constexpr double kOrbitRadiansPerPixel = 0.005;
 // One scroll step (a wheel notch) moves the eye to this share of its distance (zoom in).

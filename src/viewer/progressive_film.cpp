@@ -12,7 +12,7 @@ bool same_picture(const FrameRequest& a, const FrameRequest& b) {
 }
 
 ProgressiveFilm::ProgressiveFilm(int sample_cap) : sample_cap_(sample_cap) {
-  UR_CHECK(sample_cap >= 1, "a progressive film takes at least one sample per pixel");
+  UR_CHECK_GE(sample_cap, 1, "a progressive film takes at least one sample per pixel");
 }
 
 std::optional<std::uint64_t> ProgressiveFilm::begin_frame(const FrameRequest& request) {

@@ -30,7 +30,7 @@ ActionOutcome next_mode(ViewState& state, std::span<const render::RenderMode> av
 }
 
 ActionOutcome step_by(ViewState& state, int delta, int step_count) {
-  UR_CHECK(step_count >= 1, "the viewer has at least one step");
+  UR_CHECK_GE(step_count, 1, "the viewer has at least one step");
   const int step = ((state.step + delta) % step_count + step_count) % step_count;
   if (step == state.step) return {};
   state.step = step;

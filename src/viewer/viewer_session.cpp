@@ -35,10 +35,9 @@ ViewerSession::ViewerSession(const render::Renderer& renderer, const ViewSource&
       view_(initial_view),
       choices_(choices_of(source)),
       film_(sample_cap) {
-  UR_CHECK(source.step_count() >= 1, "a view source has at least one step");
-  UR_CHECK(
-      std::find(choices_.modes.begin(), choices_.modes.end(), view_.mode) != choices_.modes.end(),
-      "the viewer starts in a mode its source has");
+  UR_CHECK_GE(source.step_count(), 1, "a view source has at least one step");
+  UR_CHECK_NE(std::find(choices_.modes.begin(), choices_.modes.end(), view_.mode),
+              choices_.modes.end(), "the viewer starts in a mode its source has");
   view_.step = std::clamp(view_.step, 0, source.step_count() - 1);
 }
 

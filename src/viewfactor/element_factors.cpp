@@ -62,7 +62,7 @@ void ElementFactorAccumulator::close_rows_through(std::uint32_t element) {
 }
 
 void ElementFactorAccumulator::add(const PointOutcome& outcome) {
-  UR_CHECK(outcome.element_id >= open_element_, "points arrive grouped by element, in order");
+  UR_CHECK_GE(outcome.element_id, open_element_, "points arrive grouped by element, in order");
   if (outcome.element_id != open_element_) {
     close_rows_through(outcome.element_id - 1);
     open_element_ = outcome.element_id;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/check.h"
+#include "core/split_mix64.h"
 #include "viewfactor/tregenza_bin.h"
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
@@ -16,7 +17,7 @@ namespace {
 constexpr int kPadding = 8;    // the widest kernel's lanes
 constexpr int kRayFloats = 8;  // a Ray: origin, direction, t_min, t_max
 static_assert(sizeof(rt::Ray) == kRayFloats * sizeof(float), "a Ray is eight packed floats");
-constexpr unsigned long long kGolden = 0x9E3779B97F4A7C15ull;
+constexpr unsigned long long kGolden = kSplitMix64Increment;
 
 // One point's rays, for a kernel.
 struct KernelPoint {
@@ -247,7 +248,7 @@ HemisphereBatch::HemisphereBatch(int count) : HemisphereBatch(count, fastest_ker
 
 HemisphereBatch::HemisphereBatch(int count, Kernel kernel)
     : count_(count), kernel_(kernel), strata_(count) {
-  UR_CHECK(count >= 1, "at least one ray per point");
+  UR_CHECK_GE(count, 1, "at least one ray per point");
   UR_CHECK(runs_on_this_cpu(kernel), "the kernel runs on this CPU");
   // As HemisphereStrata: s = floor(sqrt(count)) strata a side.
   const int side = static_cast<int>(std::sqrt(static_cast<double>(count)));

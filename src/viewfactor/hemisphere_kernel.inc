@@ -9,7 +9,8 @@ using U = unsigned long long __attribute__((vector_size(8 * kWidth)));
 using Mask = decltype(F{} < F{});
 using H = float __attribute__((vector_size(4 * kWidth)));
 
-// SplitMix64's output function (random_stream.h), lane by lane.
+// SplitMix64's output function (core/split_mix64.h: split_mix64_mix without its increment),
+// lane by lane.
 inline U finalize(U z) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;

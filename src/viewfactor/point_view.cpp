@@ -23,7 +23,7 @@ std::vector<PointView> compute_point_views(const mesh::ElementTable& elements,
                                            std::span<const OrientedPoint> points, int rays,
                                            BelowHorizonMiss below_horizon_miss,
                                            std::uint64_t seed) {
-  UR_CHECK(rays >= 1, "at least one ray per point");
+  UR_CHECK_GE(rays, 1, "at least one ray per point");
   const auto m = static_cast<std::size_t>(rays);
   std::vector<PointView> views;
   views.reserve(points.size());

@@ -71,9 +71,9 @@ constexpr std::size_t kPatchesPerChunk = 1024;
 
 SamplePoints make_sample_points(const mesh::Mesh& mesh, const mesh::ElementTable& elements,
                                 int grid_n, std::uint64_t seed) {
-  UR_CHECK(grid_n >= 1, "sample grid is at least 1 x 1");
-  UR_CHECK(elements.first_element_of_patch.size() == mesh.patches.size() + 1,
-           "element table matches the mesh");
+  UR_CHECK_GE(grid_n, 1, "sample grid is at least 1 x 1");
+  UR_CHECK_EQ(elements.first_element_of_patch.size(), mesh.patches.size() + 1,
+              "element table matches the mesh");
   SamplePoints result;
   const std::size_t patch_count = mesh.patches.size();
   const auto strata = static_cast<std::size_t>(grid_n) * static_cast<std::size_t>(grid_n);

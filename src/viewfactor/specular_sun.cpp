@@ -13,8 +13,8 @@ SpecularSunReflection::SpecularSunReflection(const SamplePoints& samples,
     : samples_(samples),
       elements_(elements),
       specular_reflectance_(specular_reflectance.begin(), specular_reflectance.end()) {
-  UR_CHECK(specular_reflectance.size() == elements.elements.size(),
-           "one specular reflectance per element");
+  UR_CHECK_EQ(specular_reflectance.size(), elements.elements.size(),
+              "one specular reflectance per element");
   for (std::size_t p = 0; p < samples.points.size(); ++p) {
     const double rho_s = specular_reflectance_[samples.points[p].element_id];
     UR_CHECK(rho_s >= 0.0 && rho_s <= 1.0, "specular reflectance in [0, 1]");
@@ -24,7 +24,7 @@ SpecularSunReflection::SpecularSunReflection(const SamplePoints& samples,
 
 std::uint64_t SpecularSunReflection::trace(const rt::RayTracer& tracer, Vec3 sun,
                                            std::span<double> irradiance_per_dni) const {
-  UR_CHECK(irradiance_per_dni.size() == elements_.elements.size(), "one value per element");
+  UR_CHECK_EQ(irradiance_per_dni.size(), elements_.elements.size(), "one value per element");
   std::fill(irradiance_per_dni.begin(), irradiance_per_dni.end(), 0.0);
   if (mirror_points_.empty()) return 0;
   const std::vector<SamplePoint>& points = samples_.points;

@@ -29,7 +29,7 @@ SunlitFractions sunlit_fractions(const SamplePoints& samples, const mesh::Elemen
   const std::vector<SamplePoint>& points = samples.points;
   const std::size_t patch_count =
       elements.first_element_of_patch.empty() ? 0 : elements.first_element_of_patch.size() - 1;
-  UR_CHECK(samples.first_point_of_patch.size() == patch_count + 1, "samples match the elements");
+  UR_CHECK_EQ(samples.first_point_of_patch.size(), patch_count + 1, "samples match the elements");
   if (patch_count == 0 || sun_directions.empty()) return result;
   const std::size_t points_per_patch = std::max<std::size_t>(1, points.size() / patch_count);
   const std::size_t patches_per_task = std::max<std::size_t>(1, kPointsPerTask / points_per_patch);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/angles.h"
 #include "core/check.h"
 
 namespace urbanray::viewfactor {
@@ -35,7 +36,7 @@ constexpr std::array<double, kBandCount> kPatchesPerRadian = patches_per_radian(
 std::array<double, kBandCount - 1> band_edge_sines() {
   std::array<double, kBandCount - 1> sines{};
   for (std::size_t b = 1; b < kBandCount; ++b) {
-    sines[b - 1] = std::sin(12.0 * static_cast<double>(b) * std::numbers::pi / 180.0);
+    sines[b - 1] = std::sin(radians(12.0 * static_cast<double>(b)));
   }
   return sines;
 }
@@ -88,15 +89,14 @@ std::uint32_t tregenza_patch_of(const Vec3& direction) {
   // A NaN would pass the clamps below and index past the band table.
   UR_CHECK(std::isfinite(direction.x) && std::isfinite(direction.y) && std::isfinite(direction.z),
            "a finite direction");
-  constexpr double kDeg = 180.0 / std::numbers::pi;
-  const double altitude_deg = std::asin(std::clamp(direction.z, -1.0, 1.0)) * kDeg;
+  const double altitude_deg = std::asin(std::clamp(direction.z, -1.0, 1.0)) * kDegreesPerRadian;
   const auto band = static_cast<std::size_t>(std::clamp(std::floor(altitude_deg / 12.0), 0.0, 7.0));
   std::uint32_t first = 0;
   for (std::size_t b = 0; b < band; ++b) first += kPerBand[b];
   const std::uint32_t count = kPerBand[band];
   if (count == 1) return first;
   // Azimuth clockwise from north in [0, 360).
-  double azimuth_deg = std::atan2(direction.x, direction.y) * kDeg;
+  double azimuth_deg = std::atan2(direction.x, direction.y) * kDegreesPerRadian;
   if (azimuth_deg < 0.0) azimuth_deg += 360.0;
   const double width_deg = 360.0 / static_cast<double>(count);
   // Patch 0 spans [-width/2, width/2): shift by half a patch before dividing.

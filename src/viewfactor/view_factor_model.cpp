@@ -28,8 +28,8 @@ ViewFactorModel::ViewFactorModel(const mesh::ElementTable& elements, ViewFactorS
 }
 
 void ViewFactorModel::setup(simulation::Simulation& simulation) {
-  UR_CHECK(simulation.state().element_count() == elements_.elements.size(),
-           "the simulation's elements are the model's");
+  UR_CHECK_EQ(simulation.state().element_count(), elements_.elements.size(),
+              "the simulation's elements are the model's");
   view_factors_ =
       compute_view_factors(simulation.mesh(), elements_, simulation.ray_tracer(), settings_, seed_);
   sunlit_fraction = simulation.state().add<double>("sunlit_fraction", "1", 0.0);

@@ -249,8 +249,8 @@ class ChunkSampler {
     const bool misses_are_sky = settings_.below_horizon_miss == BelowHorizonMiss::sky;
     work.hit_keys.clear();
     for (std::uint32_t k = 0; k < points; ++k) {
-      UR_CHECK(samples_.points[first_point + k].element_id == e,
-               "points arrive grouped by element, in order");
+      UR_CHECK_EQ(samples_.points[first_point + k].element_id, e,
+                  "points arrive grouped by element, in order");
       const std::size_t first_ray = (first_local + k) * m_;
       // Where each ray went, without a branch on it (hit or miss, up or down are random): the
       // hits listed for below, every ray's weight added to its sky patch's sum, zero unless
@@ -373,6 +373,14 @@ void append_chunk(const ChunkWork& work, ViewFactors& result) {
 
 }  // namespace
 
+ViewFactorSettings view_factor_settings(const PhysicsSettings& physics) {
+  ViewFactorSettings settings;
+  settings.sample_grid_n = physics.sample_grid_n;
+  settings.rays_per_point = physics.rays_per_point;
+  settings.below_horizon_miss = physics.below_horizon;
+  return settings;
+}
+
 double ray_origin_offset_m(const Vec3& position_m) {
   const double largest =
       std::max({std::abs(position_m.x), std::abs(position_m.y), std::abs(position_m.z)});
@@ -383,13 +391,13 @@ double ray_origin_offset_m(const Vec3& position_m) {
 ViewFactors compute_view_factors(const mesh::Mesh& mesh, const mesh::ElementTable& elements,
                                  const rt::RayTracer& tracer, const ViewFactorSettings& settings,
                                  std::uint64_t seed) {
-  UR_CHECK(settings.rays_per_point >= 1, "at least one ray per sample point");
+  UR_CHECK_GE(settings.rays_per_point, 1, "at least one ray per sample point");
   ViewFactors result;
   SkyView& sky = result.sky;
   const std::size_t element_count = elements.elements.size();
   result.samples = make_sample_points(mesh, elements, settings.sample_grid_n, seed);
   const SamplePoints& samples = result.samples;
-  UR_CHECK(samples.points_per_element.size() == element_count, "a point count per element");
+  UR_CHECK_EQ(samples.points_per_element.size(), element_count, "a point count per element");
   const auto m = static_cast<std::size_t>(settings.rays_per_point);
   const std::size_t ray_count = samples.points.size() * m;
 
@@ -429,8 +437,8 @@ ViewFactors compute_view_factors(const mesh::Mesh& mesh, const mesh::ElementTabl
       [&](std::size_t slot, std::size_t chunk) { sampler.run(chunks[chunk], slots[slot]); },
       [&](std::size_t slot, std::size_t /*chunk*/) { append_chunk(slots[slot], result); });
   result.rays_traced = ray_count;
-  UR_CHECK(factors.row_start.size() == element_count + 1, "a row per element");
-  UR_CHECK(sky.patch_start.size() == element_count + 1, "a sky-patch row per element");
+  UR_CHECK_EQ(factors.row_start.size(), element_count + 1, "a row per element");
+  UR_CHECK_EQ(sky.patch_start.size(), element_count + 1, "a sky-patch row per element");
   return result;
 }
 

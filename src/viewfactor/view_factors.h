@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/physics_settings.h"
 #include "mesh/element.h"
 #include "mesh/mesh.h"
 #include "rt/ray_tracer.h"
@@ -20,19 +21,16 @@
 
 namespace urbanray::viewfactor {
 
-// What a ray that hits nothing while pointing below the horizon (it left the modelled domain
-// sideways) stands for.
-enum class BelowHorizonMiss : std::uint8_t {
-  ground_beyond_domain,  // reported as beyond_domain_fraction (the default)
-  sky,                   // counted as sky view (not binned: the Tregenza sky is above z = 0)
+// The sampling; the defaults are the run's (core/physics_settings.h).
+struct ViewFactorSettings {
+  int sample_grid_n = kDefaultPhysics.sample_grid_n;    // N x N sample points per patch
+  int rays_per_point = kDefaultPhysics.rays_per_point;  // M hemisphere rays per sample point
+  std::size_t rays_per_batch = 65536;  // at most this many rays per ray-tracer call
+  BelowHorizonMiss below_horizon_miss = kDefaultPhysics.below_horizon;
 };
 
-struct ViewFactorSettings {
-  int sample_grid_n = 4;    // N x N sample points per patch
-  int rays_per_point = 64;  // M hemisphere rays per sample point (a square is stratified fully)
-  std::size_t rays_per_batch = 65536;  // at most this many rays per ray-tracer call
-  BelowHorizonMiss below_horizon_miss = BelowHorizonMiss::ground_beyond_domain;
-};
+// The sampling a run's physics settings ask for.
+ViewFactorSettings view_factor_settings(const PhysicsSettings& physics);
 
 struct ViewFactors {
   SamplePoints samples;

@@ -174,7 +174,7 @@ TEST_F(MaterialDetail, Fig315WindowsAreCoolerAndLightTheGroundInFrontOfThem) {
 }
 
 TEST_F(MaterialDetail, DetailOffIsExactlyTheUniformMaterialModel) {
-  // fig315_uniform.xml is fig315.xml with the tower's genre replaced by its base and roof
+  // fig315_uniform.xml is fig315.xml with the tower's type replaced by its base and roof
   // materials written out: with detail off both must give the same files, byte for byte.
   const fs::path a = dir_ / "typed";
   const fs::path b = dir_ / "uniform";

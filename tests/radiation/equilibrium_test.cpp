@@ -42,9 +42,8 @@ TEST(LongwaveEquilibrium, IsothermalCanyonReceivesBlackBodyEverywhere) {
   // A sensor plane in the canyon sees the same.
   const std::vector<viewfactor::OrientedPoint> planes{{{15.0, 5.0, 1.5}, {0, 0, 1}},
                                                       {{15.0, 5.0, 1.5}, {0, 1, 0}}};
-  const auto views =
-      viewfactor::compute_point_views(prepared.elements, *prepared.tracer, planes, 512,
-                                      viewfactor::BelowHorizonMiss::ground_beyond_domain, 3);
+  const auto views = viewfactor::compute_point_views(
+      prepared.elements, *prepared.tracer, planes, 512, BelowHorizonMiss::ground_beyond_domain, 3);
   for (const auto& view : views) {
     double received = (view.sky_view_factor + view.beyond_domain_fraction) * black_W_m2;
     for (std::size_t k = 0; k < view.to_element.size(); ++k) {

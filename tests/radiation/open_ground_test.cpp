@@ -63,7 +63,7 @@ struct OpenGroundRun {
   SensorModel* sensors = nullptr;
 };
 
-std::unique_ptr<OpenGroundRun> run_open_ground(DiffuseSkyModel sky_model) {
+std::unique_ptr<OpenGroundRun> run_open_ground(DiffuseSky sky_model) {
   auto run = std::make_unique<OpenGroundRun>();
   run->prepared = viewfactor::testing::prepare(open_ground());
   const auto& elements = run->prepared.elements;
@@ -105,7 +105,7 @@ double asphalt_albedo() {
 }
 
 TEST(OpenGround, ElementsReceiveTheGlobalIrradiance) {
-  const auto run = run_open_ground(DiffuseSkyModel::isotropic);
+  const auto run = run_open_ground(DiffuseSky::isotropic);
   const auto& state = run->sim->state();
   const auto direct = state.values(run->shortwave->direct);
   const auto diffuse = state.values(run->shortwave->diffuse);
@@ -125,7 +125,7 @@ TEST(OpenGround, ElementsReceiveTheGlobalIrradiance) {
 }
 
 TEST(OpenGround, PerezSkyGivesTheDiffuseHorizontalIrradianceOnAverage) {
-  const auto run = run_open_ground(DiffuseSkyModel::perez);
+  const auto run = run_open_ground(DiffuseSky::perez);
   const auto diffuse = run->sim->state().values(run->shortwave->diffuse);
   // Each element's diffuse is an independent Monte Carlo estimate of DHI (its rays bin the
   // Perez radiance by Tregenza patch); their mean lies within 3 standard errors of DHI, plus
@@ -143,7 +143,7 @@ TEST(OpenGround, PerezSkyGivesTheDiffuseHorizontalIrradianceOnAverage) {
 }
 
 TEST(OpenGround, SixDirectionalSensorSeesSkySunAndGround) {
-  const auto run = run_open_ground(DiffuseSkyModel::isotropic);
+  const auto run = run_open_ground(DiffuseSky::isotropic);
   ASSERT_EQ(run->sensors->readings().size(), 2u);
   const SensorReading& station = run->sensors->readings()[0];
   const double reflected_W_m2 = asphalt_albedo() * ghi();

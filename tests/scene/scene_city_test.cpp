@@ -74,7 +74,7 @@ TEST(SceneCity, TheTestTypesLoad) {
   EXPECT_EQ(test_types().names_joined(), "Brick, Concrete, Tower");
 }
 
-TEST(SceneCity, AGenreAttributeGivesTheTypeAndItsMaterials) {
+TEST(SceneCity, ATypeAttributeGivesTheTypeAndItsMaterials) {
   const TempDir dir;
   const auto file = dir.write(
       "s.xml", scene_with("  <buildings>\n"
@@ -159,20 +159,20 @@ TEST(SceneCity, ACityConfigurationSharesTheOthersInItsProportions) {
   EXPECT_EQ(city.seed, 7u);
   EXPECT_EQ(city.seed_source, CitySeedSource::city_configuration);
   EXPECT_EQ(city.explicitly_typed, 2u);
-  EXPECT_EQ(city.without_eligible_genre, 0u);
-  ASSERT_EQ(city.genres.size(), 3u);
-  EXPECT_EQ(city.genres[0].type, type("Brick"));
-  EXPECT_EQ(city.genres[0].percent, 50.0);
-  EXPECT_EQ(city.genres[0].buildings, 9u);
-  EXPECT_EQ(city.genres[1].buildings + city.genres[2].buildings, 9u);
-  EXPECT_TRUE(city.genres[1].buildings == 4 || city.genres[1].buildings == 5);
+  EXPECT_EQ(city.without_eligible_type, 0u);
+  ASSERT_EQ(city.types.size(), 3u);
+  EXPECT_EQ(city.types[0].type, type("Brick"));
+  EXPECT_EQ(city.types[0].percent, 50.0);
+  EXPECT_EQ(city.types[0].buildings, 9u);
+  EXPECT_EQ(city.types[1].buildings + city.types[2].buildings, 9u);
+  EXPECT_TRUE(city.types[1].buildings == 4 || city.types[1].buildings == 5);
   // The explicit ones kept their type; everyone has one.
   EXPECT_EQ(scene.buildings[2].building_type, type("Tower"));
   EXPECT_EQ(scene.buildings[3].building_type, type("Tower"));
   const auto tally = types_tally(scene);
   EXPECT_EQ(tally.count("none"), 0u);
   EXPECT_EQ(tally.at("Brick"), 9);
-  EXPECT_EQ(tally.at("Tower"), 2 + static_cast<int>(city.genres[2].buildings));
+  EXPECT_EQ(tally.at("Tower"), 2 + static_cast<int>(city.types[2].buildings));
   // Materials follow the drawn types.
   for (const Building& building : scene.buildings) {
     EXPECT_EQ(building.wall_material, test_types().type(*building.building_type).base_material);
@@ -185,27 +185,27 @@ TEST(SceneCity, ACityConfigurationSharesTheOthersInItsProportions) {
 }
 
 TEST(SceneCity, TheSeedComesFromCityConfigurationThenSettingsElseIsFresh) {
-  const std::string genres =
+  const std::string types =
       "  <cityConfiguration>\n"
       "    <building_genre perc=\"50\">Brick</building_genre>\n"
       "    <building_genre perc=\"50\">Concrete</building_genre>\n"
       "  </cityConfiguration>\n";
   const TempDir dir;
   const Scene from_settings =
-      load(dir.write("a.xml", scene_with("  <settings seed=\"31\"/>\n" + boxes(4) + genres)));
+      load(dir.write("a.xml", scene_with("  <settings seed=\"31\"/>\n" + boxes(4) + types)));
   EXPECT_EQ(from_settings.city->seed, 31u);
   EXPECT_EQ(from_settings.city->seed_source, CitySeedSource::settings);
   // Without any seed, as in the thesis, each load draws a fresh one (std::random_device).
-  const auto unseeded = dir.write("b.xml", scene_with(boxes(4) + genres));
+  const auto unseeded = dir.write("b.xml", scene_with(boxes(4) + types));
   const Scene first = load(unseeded);
   const Scene second = load(unseeded);
   EXPECT_EQ(first.city->seed_source, CitySeedSource::random_device);
   EXPECT_NE(first.city->seed, second.city->seed);  // equal 64-bit draws: chance 2^-64
   // ... and writing the reported seed back repeats that city.
-  const std::string seeded_genres = "  <cityConfiguration seed=\"" +
-                                    std::to_string(first.city->seed) + "\">" +
-                                    genres.substr(genres.find('\n'));
-  const Scene repeated = load(dir.write("c.xml", scene_with(boxes(4) + seeded_genres)));
+  const std::string seeded_types = "  <cityConfiguration seed=\"" +
+                                   std::to_string(first.city->seed) + "\">" +
+                                   types.substr(types.find('\n'));
+  const Scene repeated = load(dir.write("c.xml", scene_with(boxes(4) + seeded_types)));
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(repeated.buildings[i].building_type, first.buildings[i].building_type);
   }
@@ -227,8 +227,8 @@ TEST(SceneCity, RulesKeepTowersToTallBuildings) {
     EXPECT_EQ(building.building_type, building.height_m >= 40 ? type("Tower") : type("Brick"));
   }
   // Tower wanted 8 but only 5 buildings are tall: its shortfall went to Brick.
-  EXPECT_EQ(scene.city->genres[0].buildings, 5u);
-  EXPECT_EQ(scene.city->genres[1].buildings, 15u);
+  EXPECT_EQ(scene.city->types[0].buildings, 5u);
+  EXPECT_EQ(scene.city->types[1].buildings, 15u);
 }
 
 TEST(SceneCity, FootprintRulesUseTheFootprintArea) {
@@ -252,7 +252,7 @@ TEST(SceneCity, FootprintRulesUseTheFootprintArea) {
   EXPECT_EQ(scene.buildings[1].building_type, type("Brick"));     // 2 m2
 }
 
-TEST(SceneCity, BuildingsNoGenreAdmitsKeepNoTypeAndAreReported) {
+TEST(SceneCity, BuildingsNoTypeAdmitsKeepNoTypeAndAreReported) {
   const TempDir dir;
   const auto file = dir.write(
       "s.xml", scene_with(boxes(6, {10, 30, 50}) + "  <cityConfiguration seed=\"1\">\n"
@@ -263,7 +263,7 @@ TEST(SceneCity, BuildingsNoGenreAdmitsKeepNoTypeAndAreReported) {
                                                    "  </cityConfiguration>\n"));
   std::vector<std::string> warnings;
   const Scene scene = load(file, &warnings);
-  EXPECT_EQ(scene.city->without_eligible_genre, 2u);
+  EXPECT_EQ(scene.city->without_eligible_type, 2u);
   for (const Building& building : scene.buildings) {
     EXPECT_EQ(building.building_type.has_value(), building.height_m != 30);
     if (building.height_m == 30) {
@@ -287,9 +287,9 @@ TEST(SceneCity, TheThesisCityWithTheShippedTypes) {
   ASSERT_TRUE(scene.city.has_value());
   EXPECT_EQ(scene.city->seed, 7u);
   EXPECT_EQ(scene.city->explicitly_typed, 2u);
-  ASSERT_EQ(scene.city->genres.size(), 8u);
-  for (const CityGenreCount& genre : scene.city->genres) {
-    EXPECT_EQ(genre.buildings, 2u) << shipped.type(genre.type).name;  // 16 x 12.5 %
+  ASSERT_EQ(scene.city->types.size(), 8u);
+  for (const CityTypeCount& type : scene.city->types) {
+    EXPECT_EQ(type.buildings, 2u) << shipped.type(type.type).name;  // 16 x 12.5 %
   }
   for (const Building& building : scene.buildings) {
     ASSERT_TRUE(building.building_type.has_value());
@@ -335,8 +335,8 @@ TEST(SceneCity, UnknownTypeNamesListTheKnownOnes) {
 }
 
 TEST(SceneCity, BuildingListErrors) {
-  const auto entry = [](const std::string& id, const std::string& genre) {
-    return "    <building id=\"" + id + "\"><building_genre>" + genre +
+  const auto entry = [](const std::string& id, const std::string& type) {
+    return "    <building id=\"" + id + "\"><building_genre>" + type +
            "</building_genre></building>\n";
   };
   // An id of no building: just the id and where.
@@ -359,7 +359,7 @@ TEST(SceneCity, BuildingListErrors) {
       6, 38,
       "<building_genre>Tower</building_genre>: building 1 already has building type Brick from "
       "<building genre=\"Brick\"> at $FILE:3:76; give each building one type"));
-  // Schema: the genre is a required child with a name as text.
+  // Schema: the type is a required child with a name as text.
   EXPECT_TRUE(city_scene_fails(scene_with(boxes(1) + "  <buildingList>\n"
                                                      "    <building id=\"1\"/>\n"
                                                      "  </buildingList>\n"),
@@ -374,44 +374,44 @@ TEST(SceneCity, BuildingListErrors) {
 }
 
 TEST(SceneCity, CityConfigurationErrors) {
-  const auto city = [](const std::string& genres) {
-    return scene_with(boxes(1) + "  <cityConfiguration>\n" + genres + "  </cityConfiguration>\n");
+  const auto city = [](const std::string& types) {
+    return scene_with(boxes(1) + "  <cityConfiguration>\n" + types + "  </cityConfiguration>\n");
   };
-  const auto genre = [](const std::string& attributes, const std::string& name) {
+  const auto type = [](const std::string& attributes, const std::string& name) {
     return "    <building_genre " + attributes + ">" + name + "</building_genre>\n";
   };
-  // The city starts at line 5, its first genre at line 6.
+  // The city starts at line 5, its first type at line 6.
   EXPECT_TRUE(city_scene_fails(
-      city(genre("perc=\"50\"", "Brick") + genre("perc=\"37.5\"", "Tower")), 5, 3,
+      city(type("perc=\"50\"", "Brick") + type("perc=\"37.5\"", "Tower")), 5, 3,
       "<cityConfiguration>: the percentages sum to 87.5; they must sum to 100 (within 1e-6; "
       "they are not normalised)"));
   EXPECT_TRUE(city_scene_fails(
-      city(genre("perc=\"50\"", "Brick") + genre("perc=\"50.01\"", "Tower")), 5, 3,
+      city(type("perc=\"50\"", "Brick") + type("perc=\"50.01\"", "Tower")), 5, 3,
       "<cityConfiguration>: the percentages sum to 100.01; they must sum to 100 (within 1e-6; "
       "they are not normalised)"));
   EXPECT_TRUE(
-      city_scene_fails(city(genre("perc=\"0\"", "Brick") + genre("perc=\"100\"", "Tower")), 6, 21,
+      city_scene_fails(city(type("perc=\"0\"", "Brick") + type("perc=\"100\"", "Tower")), 6, 21,
                        "<building_genre perc=\"0\">: perc must be within (0, 100] percent"));
   EXPECT_TRUE(
-      city_scene_fails(city(genre("perc=\"150\"", "Brick")), 6, 21,
+      city_scene_fails(city(type("perc=\"150\"", "Brick")), 6, 21,
                        "<building_genre perc=\"150\">: perc must be within (0, 100] percent"));
-  EXPECT_TRUE(city_scene_fails(city(genre("perc=\"50\"", "Brick") + genre("perc=\"50\"", "Brick")),
-                               7, 31,
-                               "<building_genre>Brick</building_genre>: duplicate genre in "
+  EXPECT_TRUE(city_scene_fails(city(type("perc=\"50\"", "Brick") + type("perc=\"50\"", "Brick")), 7,
+                               31,
+                               "<building_genre>Brick</building_genre>: duplicate building type in "
                                "<cityConfiguration> (first at $FILE:6:5); list each building "
                                "type once"));
-  EXPECT_TRUE(city_scene_fails(city(genre("perc=\"100\" min_height_m=\"-1\"", "Brick")), 6, 32,
+  EXPECT_TRUE(city_scene_fails(city(type("perc=\"100\" min_height_m=\"-1\"", "Brick")), 6, 32,
                                "<building_genre min_height_m=\"-1\">: min_height_m must be zero or "
                                "a positive number of metres"));
   EXPECT_TRUE(city_scene_fails(
-      city(genre("perc=\"100\" max_footprint_m2=\"-5\"", "Brick")), 6, 32,
+      city(type("perc=\"100\" max_footprint_m2=\"-5\"", "Brick")), 6, 32,
       "<building_genre max_footprint_m2=\"-5\">: max_footprint_m2 must be zero or a positive "
       "number of square metres"));
   EXPECT_TRUE(city_scene_fails(
-      city(genre("perc=\"100\" min_height_m=\"40\" max_height_m=\"40\"", "Brick")), 6, 50,
+      city(type("perc=\"100\" min_height_m=\"40\" max_height_m=\"40\"", "Brick")), 6, 50,
       "<building_genre max_height_m=\"40\">: max_height_m must be greater than min_height_m (40)"));
   EXPECT_TRUE(city_scene_fails(
-      city(genre("perc=\"100\" min_footprint_m2=\"90\" max_footprint_m2=\"9\"", "Brick")), 6, 54,
+      city(type("perc=\"100\" min_footprint_m2=\"90\" max_footprint_m2=\"9\"", "Brick")), 6, 54,
       "<building_genre max_footprint_m2=\"9\">: max_footprint_m2 must be greater than "
       "min_footprint_m2 (90)"));
   EXPECT_TRUE(city_scene_fails(
@@ -419,16 +419,16 @@ TEST(SceneCity, CityConfigurationErrors) {
   // Schema.
   EXPECT_TRUE(city_scene_fails(city("    <building_genre>Brick</building_genre>\n"), 6, 5,
                                "<building_genre>: missing required attribute perc"));
-  EXPECT_TRUE(city_scene_fails(city(genre("perc=\"100\" min_hieght_m=\"3\"", "Brick")), 6, 32,
+  EXPECT_TRUE(city_scene_fails(city(type("perc=\"100\" min_hieght_m=\"3\"", "Brick")), 6, 32,
                                "<building_genre min_hieght_m>: unknown attribute; valid: perc, "
                                "min_height_m, max_height_m, min_footprint_m2, max_footprint_m2"));
-  EXPECT_TRUE(city_scene_fails(city(genre("perc=\"half\"", "Brick")), 6, 21,
+  EXPECT_TRUE(city_scene_fails(city(type("perc=\"half\"", "Brick")), 6, 21,
                                "<building_genre perc=\"half\">: expected a number, got 'half'"));
   EXPECT_TRUE(city_scene_fails(city("    <genre perc=\"100\">Brick</genre>\n"), 6, 5,
                                "<genre>: unknown element in <cityConfiguration>; valid: "
                                "building_genre"));
   EXPECT_TRUE(city_scene_fails(
-      scene_with(boxes(1) + "  <cityConfiguration seed=\"-7\">\n" + genre("perc=\"100\"", "Brick") +
+      scene_with(boxes(1) + "  <cityConfiguration seed=\"-7\">\n" + type("perc=\"100\"", "Brick") +
                  "  </cityConfiguration>\n"),
       5, 22, "<cityConfiguration seed=\"-7\">: expected a non-negative integer, got '-7'"));
 }

@@ -247,7 +247,7 @@ TEST(SceneLoader, BundledPseudoUrbanCityLoadsWithEveryBuildingTyped) {
   const Scene scene = load_scene(kExamplesDir + "/pseudo-urban/city.xml");
   ASSERT_EQ(scene.buildings.size(), 288u);
   ASSERT_TRUE(scene.city.has_value());
-  EXPECT_EQ(scene.city->without_eligible_genre, 0u);
+  EXPECT_EQ(scene.city->without_eligible_type, 0u);
   ASSERT_NE(scene.building_types, nullptr);
   for (const Building& building : scene.buildings) {
     ASSERT_TRUE(building.building_type.has_value()) << building.id;

@@ -18,7 +18,7 @@ TEST(ScenePhysics, DefaultsWithoutTheElement) {
   EXPECT_EQ(scene.physics.rays_per_point, 64);
   EXPECT_EQ(scene.physics.sensor_rays, 4096);
   EXPECT_EQ(scene.physics.sky, DiffuseSky::perez);
-  EXPECT_EQ(scene.physics.below_horizon, BelowHorizonMiss::ground);
+  EXPECT_EQ(scene.physics.below_horizon, BelowHorizonMiss::ground_beyond_domain);
   EXPECT_EQ(scene.physics.spin_up_days, 1);
   EXPECT_DOUBLE_EQ(scene.physics.indoor_temperature_C, 20.0);
   EXPECT_FALSE(scene.physics.deep_soil_temperature_C.has_value());

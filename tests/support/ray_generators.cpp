@@ -84,7 +84,8 @@ std::vector<rt::Ray> camera_rays(const Vec3& eye, const Vec3& target, std::size_
                                  std::size_t height, double vertical_fov_deg) {
   const Vec3 forward = normalize(target - eye);
   const Vec3 world_up{0.0, 0.0, 1.0};
-  UR_CHECK(length(cross(forward, world_up)) > 1e-9, "the camera does not look straight up or down");
+  UR_CHECK_GT(length(cross(forward, world_up)), 1e-9,
+              "the camera does not look straight up or down");
   const Vec3 right = normalize(cross(forward, world_up));
   const Vec3 up = cross(right, forward);
   const double half_height = std::tan(0.5 * vertical_fov_deg * std::numbers::pi / 180.0);

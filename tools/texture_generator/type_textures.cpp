@@ -276,7 +276,7 @@ TypeTextures draw_textures(const TextureRecipe& recipe) {
 
   const WindowDesign& design = recipe.window;
   const int width = kWindowWidthPixels, height = window_height_pixels(design);
-  UR_CHECK(height > 0, "a window is at least one pixel high");
+  UR_CHECK_GT(height, 0, "a window is at least one pixel high");
   const Vec2 window_size{design.width_m, design.height_m};
   const auto shade = [&](Vec2 p) { return window_colour(design, recipe.wall, p); };
   textures.window = materials::Image(width, height);
