@@ -6,8 +6,8 @@
 # both before comparing; everything else in summary.json must match.
 #
 # The jobs, per scene of examples/: `run` (every output file), `viewfactors`, `patches`,
-# `info --json`, and for scenes with cameras `render` of the visual mode and of the surface
-# temperature from the run.
+# `info --json`, and for scenes with cameras `render` of the visual mode and of the sunlit
+# fraction from the run.
 #
 # Usage: scripts/check-results-unchanged.sh BASELINE_REVISION
 #   (builds the release preset of this tree first, unless URBANRAY_SKIP_BUILD=1)
@@ -53,8 +53,8 @@ jobs() {
       if [ -n "$camera" ]; then
         "$program" render "$scene" --camera "$camera" --size 320x180 \
           -o "$out/$name.visual.png" >/dev/null
-        "$program" render "$scene" --camera "$camera" --size 320x180 --mode temperature \
-          --run "$out/$name.run" -o "$out/$name.temperature.png" >/dev/null
+        "$program" render "$scene" --camera "$camera" --size 320x180 --mode sunlit \
+          --run "$out/$name.run" -o "$out/$name.sunlit.png" >/dev/null
       fi
     fi
   done

@@ -28,7 +28,7 @@ add_test(NAME ModuleDependencies.EveryIncludeIsLinkedAndInOrder
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-module-dependencies.py
                  --root ${PROJECT_SOURCE_DIR})
 
-foreach(module IN ITEMS support core materials sky scene mesh rt simulation viewfactor radiation energy output render viewer cli)
+foreach(module IN ITEMS support core materials sky scene mesh rt simulation viewfactor radiation energy pipeline output render viewer cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

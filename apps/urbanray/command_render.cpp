@@ -19,12 +19,12 @@
 #include "apps/urbanray/output_path.h"
 #include "apps/urbanray/progress_bar.h"
 #include "apps/urbanray/render_camera.h"
-#include "apps/urbanray/render_inputs.h"
-#include "apps/urbanray/render_time.h"
-#include "apps/urbanray/run_pipeline.h"
 #include "core/angles.h"
 #include "core/input_error.h"
 #include "core/number_parsing.h"
+#include "pipeline/run_options.h"
+#include "render/picture_time.h"
+#include "render/render_inputs.h"
 #include "render/render_mode.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
@@ -81,6 +81,7 @@ void add_render_command(CLI::App& app, CommandAction& action) {
     int samples_per_pixel = 4;
     std::optional<std::string> range;
     std::uint64_t seed = 1;
+    std::optional<std::string> colour_map;
     std::optional<bool> material_detail;
     std::string backend;
   };
@@ -109,8 +110,7 @@ void add_render_command(CLI::App& app, CommandAction& action) {
   command
       ->add_option("--mode", options->mode,
                    "What the picture shows: " + render::render_mode_names())
-      ->check(
-          CLI::IsMember({"visual", "temperature", "shortwave", "longwave", "sky_view", "sunlit"}))
+      ->check(CLI::IsMember(render::render_mode_name_list()))
       ->capture_default_str();
   command->add_option(
       "--time", options->time,
@@ -127,6 +127,11 @@ void add_render_command(CLI::App& app, CommandAction& action) {
       "Colour range MIN,MAX of a field mode, or `period`: over every step (default: "
       "what the picture shows)");
   command->add_option("--seed", options->seed, "Seed of the pixel sampling")->capture_default_str();
+  command
+      ->add_option("--colour-map", options->colour_map,
+                   "Colour map of a field mode: viridis or inferno (default: the field's own, "
+                   "inferno for temperature)")
+      ->check(CLI::IsMember({"viridis", "inferno"}));
   // A flag function, not add_flag on the optional: CLI11 sets an add_flag optional<bool> to
   // false when the flag is absent, which would hide the run's or the scene's default.
   command->add_flag_function(
@@ -154,16 +159,17 @@ void add_render_command(CLI::App& app, CommandAction& action) {
       }
       const scene::Location location = scene.location;
       std::optional<sky::LocalDateTime> time;
-      if (options->time) time = parse_time_option(*options->time, location);
+      if (options->time) time = render::parse_time_option(*options->time, location);
 
       // Step 2: the inputs (geometry and fields) and the step or time of the picture.
-      std::unique_ptr<RenderInputs> inputs;
+      std::unique_ptr<render::RenderInputs> inputs;
       std::size_t step = 0;
       std::optional<sky::LocalDateTime> picture_time;  // none for sky_view without a run
       Vec3 sun{0.0, 0.0, 1.0};
       bool material_detail = options->material_detail.value_or(scene.settings.material_detail);
       if (!options->run_directory.empty()) {
-        inputs = RenderInputs::from_run(std::move(scene), options->run_directory, options->backend);
+        inputs = render::RenderInputs::from_run(std::move(scene), options->run_directory,
+                                                options->backend);
         if (options->material_detail.value_or(false) && !inputs->material_detail()) {
           throw InputError("--material-detail: the run " + options->run_directory +
                            " was made without material detail, so it has one value per patch; "
@@ -171,27 +177,29 @@ void add_render_command(CLI::App& app, CommandAction& action) {
         }
         material_detail = options->material_detail.value_or(inputs->material_detail());
         const std::vector<sky::LocalDateTime> times = inputs->step_times();
-        step = time ? step_at_time(times, *time, "the run's steps (" + options->run_directory + ")")
-                    : default_step(times, location);
+        step = time ? render::step_at_time(times, *time,
+                                           "the run's steps (" + options->run_directory + ")")
+                    : render::default_step(times, location);
         picture_time = inputs->steps()[step].time;
         sun = inputs->steps()[step].sun_direction;
       } else if (!is_step_field_mode(mode)) {
         // Visual and sky view need no physics run: the geometry (and the sun) is enough.
-        if (mode == render::RenderMode::visual) {
+        if (mode.is_visual()) {
           if (time) {
             picture_time = *time;
           } else if (scene.period) {
-            const std::vector<sky::LocalDateTime> times = period_step_times(*scene.period);
-            picture_time = times[default_step(times, location)];
+            const std::vector<sky::LocalDateTime> times = render::period_step_times(*scene.period);
+            picture_time = times[render::default_step(times, location)];
           } else {
             throw InputError(
                 "--time: needed for a visual picture of a scene without <time> "
                 "(the default is solar noon of its first day), e.g. --time "
                 "2003-07-30T12:00");
           }
-          sun = sun_direction_at(location, *picture_time);
+          sun = render::sun_direction_at(location, *picture_time);
         }
-        inputs = RenderInputs::geometry(std::move(scene), material_detail, options->backend);
+        inputs =
+            render::RenderInputs::geometry(std::move(scene), material_detail, options->backend);
       } else {
         // A step field on the spot: the run's pipeline over the spin-up and the period up to
         // the picture's step (all of the period for a range over it).
@@ -201,11 +209,12 @@ void add_render_command(CLI::App& app, CommandAction& action) {
                            "and <weather> to simulate up to --time; the scene " +
                            scene.source_path.string() + " has no <time>");
         }
-        const std::vector<sky::LocalDateTime> times = period_step_times(*scene.period);
-        step = time ? step_at_time(times, *time,
-                                   "the scene's <time> (" + scene.period->where.to_string() + ")")
-                    : default_step(times, location);
-        RunOptions run = run_options_from(scene.physics);
+        const std::vector<sky::LocalDateTime> times = render::period_step_times(*scene.period);
+        step =
+            time ? render::step_at_time(
+                       times, *time, "the scene's <time> (" + scene.period->where.to_string() + ")")
+                 : render::default_step(times, location);
+        pipeline::RunOptions run = pipeline::run_options_for(scene);
         run.backend = options->backend;
         run.material_detail = material_detail;
         const std::optional<std::size_t> last_step =
@@ -214,7 +223,7 @@ void add_render_command(CLI::App& app, CommandAction& action) {
         {
           ProgressBar bar("simulating " + name +
                           (last_step ? " up to " + sky::format_iso(times[step]) : ""));
-          inputs = RenderInputs::simulate(
+          inputs = render::RenderInputs::simulate(
               std::move(scene), run, last_step,
               [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
         }
@@ -230,10 +239,10 @@ void add_render_command(CLI::App& app, CommandAction& action) {
       const render::Renderer renderer(inputs->mesh(), inputs->render_tracer());
       materials::Image image;
       std::string what = std::string(to_string(mode));
-      if (picture_time && mode != render::RenderMode::sky_view) {
+      if (picture_time && (mode.is_visual() || render::is_step_field_mode(mode))) {
         what += " at " + sky::format_iso(*picture_time);
       }
-      if (mode == render::RenderMode::visual) {
+      if (mode.is_visual()) {
         render::VisualSettings settings;
         settings.sun_direction = sun;
         // Windows are drawn unless --no-material-detail asks for the physics' uniform walls.
@@ -243,10 +252,12 @@ void add_render_command(CLI::App& app, CommandAction& action) {
         image = renderer.render_visual(camera, settings);
         what += ", " + describe_sun(sun);
       } else {
-        const FieldValues field = inputs->field(mode, step, material_detail);
+        const render::FieldValues field = inputs->field(mode, step, material_detail);
         render::FieldSettings settings;
         settings.label = field.label;
         settings.unit = field.unit;
+        settings.colour_map =
+            options->colour_map ? *colour_map_from_string(*options->colour_map) : field.colour_map;
         settings.range = range;
         settings.samples_per_pixel = options->samples_per_pixel;
         settings.seed = options->seed;

@@ -2,7 +2,6 @@
 // forcing, runs the pipeline (view factors, shortwave, longwave, energy balance, sensors) over
 // the scene's <time>, and writes the results to DIR (docs/outputs.md). Nothing is written
 // unless the input is valid and the run succeeded.
-#include <chrono>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -12,8 +11,9 @@
 #include "apps/urbanray/command.h"
 #include "apps/urbanray/output_path.h"
 #include "apps/urbanray/progress_bar.h"
-#include "apps/urbanray/run_outputs.h"
-#include "apps/urbanray/run_pipeline.h"
+#include "core/physics_settings.h"
+#include "output/run_directory.h"
+#include "pipeline/run.h"
 #include "scene/scene_loader.h"
 
 namespace urbanray::cli {
@@ -89,29 +89,27 @@ void add_run_command(CLI::App& app, CommandAction& action) {
   add_backend_option(*command, options->backend);
   command->callback([options, &action] {
     action = [options] {
-      using Clock = std::chrono::steady_clock;
-      const auto start = Clock::now();
       scene::Scene scene = scene::load_scene(options->scene_path);
-      // The scene's <physics>, then what the command line overrides.
-      PhysicsSettings& physics = scene.physics;
+      // The scene's <physics> and <settings material_detail>, then what the command line
+      // overrides.
+      pipeline::RunOptions run = pipeline::run_options_for(scene);
+      PhysicsSettings& physics = run.physics;
       if (options->sample_grid_n) physics.sample_grid_n = *options->sample_grid_n;
       if (options->rays_per_point) physics.rays_per_point = *options->rays_per_point;
       if (options->sensor_rays) physics.sensor_rays = *options->sensor_rays;
       if (options->spin_up_days) physics.spin_up_days = *options->spin_up_days;
-      if (options->sky) {
-        physics.sky = *diffuse_sky_from_string(*options->sky);
-      }
+      if (options->sky) physics.sky = *diffuse_sky_from_string(*options->sky);
       if (options->below_horizon) {
         physics.below_horizon = *below_horizon_miss_from_string(*options->below_horizon);
       }
-      if (options->indoor_temperature_C)
+      if (options->indoor_temperature_C) {
         physics.indoor_temperature_C = *options->indoor_temperature_C;
+      }
       if (options->deep_soil_temperature_C) {
         physics.deep_soil_temperature_C = *options->deep_soil_temperature_C;
       }
-      RunOptions run = run_options_from(physics);
       run.backend = options->backend;
-      run.material_detail = options->material_detail.value_or(scene.settings.material_detail);
+      if (options->material_detail) run.material_detail = *options->material_detail;
       const FileLocation command_line{"command line", 0, 0};
       if (!options->epw_path.empty()) {
         run.weather =
@@ -120,28 +118,26 @@ void add_run_command(CLI::App& app, CommandAction& action) {
         run.weather =
             sky::WeatherSource{sky::WeatherSourceKind::umep, options->umep_path, {}, command_line};
       }
-      RunPipeline pipeline(std::move(scene), run);
-      for (const auto& warning : pipeline.warnings())
+      pipeline::Run pipeline(std::move(scene), run);
+      for (const auto& warning : pipeline.warnings()) {
         std::cerr << "urbanray: warning: " << warning << "\n";
-      RunTiming timing;
-      timing.setup_s = std::chrono::duration<double>(Clock::now() - start).count();
+      }
       {
         ProgressBar bar("running " + pipeline.scene().name);
-        pipeline.run([&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
+        pipeline.execute([&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
       }
-      timing.run_s = std::chrono::duration<double>(Clock::now() - start).count() - timing.setup_s;
 
       // Everything that can fail on the input has run: only now touch the output folder.
       prepare_output_directory(options->output_directory);
       const std::vector<std::string> written =
-          write_run_outputs(pipeline, timing, options->output_directory);
+          output::write_run_directory(pipeline, options->output_directory);
       const simulation::Simulation& sim = pipeline.simulation();
       std::cout << "scene      " << pipeline.scene().name << "\n"
                 << "elements   " << pipeline.elements().elements.size() << "\n"
-                << "steps      " << sim.forcing().size() - sim.spin_up_steps() << " (+"
-                << sim.spin_up_steps() << " spin-up)\n"
+                << "steps      " << pipeline.period_steps() << " (+" << sim.spin_up_steps()
+                << " spin-up)\n"
                 << "ray tracer " << pipeline.tracer().backend_name() << "\n"
-                << "time       " << timing.setup_s + timing.run_s << " s\n"
+                << "time       " << pipeline.timing().setup_s + pipeline.timing().run_s << " s\n"
                 << "max energy residual " << pipeline.energy_model().max_residual_W_m2()
                 << " W/m2\n"
                 << "wrote      " << options->output_directory << "/{";

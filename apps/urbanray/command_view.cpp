@@ -12,13 +12,13 @@
 #include "apps/urbanray/command.h"
 #include "apps/urbanray/output_path.h"
 #include "apps/urbanray/render_camera.h"
-#include "apps/urbanray/render_inputs.h"
-#include "apps/urbanray/render_time.h"
-#include "apps/urbanray/view_camera.h"
-#include "apps/urbanray/viewer_source.h"
 #include "core/input_error.h"
+#include "render/picture_time.h"
+#include "render/render_inputs.h"
+#include "render/render_mode.h"
 #include "render/renderer.h"
 #include "scene/scene_loader.h"
+#include "viewer/render_inputs_view_source.h"
 #include "viewer/viewer_session.h"
 #include "viewer/viewer_window.h"
 
@@ -60,8 +60,7 @@ void add_view_command(CLI::App& app, CommandAction& action) {
                       "Window size WIDTHxHEIGHT in pixels (default: the camera's, or 1280x720)");
   command
       ->add_option("--mode", options->mode, "The mode to start in: " + render::render_mode_names())
-      ->check(
-          CLI::IsMember({"visual", "temperature", "shortwave", "longwave", "sky_view", "sunlit"}))
+      ->check(CLI::IsMember(render::render_mode_name_list()))
       ->capture_default_str();
   command->add_option("--screenshot", options->screenshot,
                       "Screenshots (S, F12) go to this PNG (default ./urbanray-view-<n>.png)");
@@ -81,7 +80,7 @@ void add_view_command(CLI::App& app, CommandAction& action) {
       if (options->screenshot) require_png_location(*options->screenshot, "--screenshot");
       const render::RenderMode mode = *render::render_mode_from_string(options->mode);
       const bool with_run = !options->run_directory.empty();
-      if (!with_run && render::is_field_mode(mode) && mode != render::RenderMode::sky_view) {
+      if (!with_run && render::is_step_field_mode(mode)) {
         throw InputError(
             "--mode " + options->mode +
             ": needs --run DIR, the output folder of a finished "
@@ -94,18 +93,20 @@ void add_view_command(CLI::App& app, CommandAction& action) {
       viewer::require_display();
 
       // Step 2: the scene's geometry and fields, and the camera.
-      std::unique_ptr<RenderInputs> inputs;
+      std::unique_ptr<render::RenderInputs> inputs;
       if (with_run) {
-        inputs = RenderInputs::from_run(std::move(scene), options->run_directory, options->backend);
+        inputs = render::RenderInputs::from_run(std::move(scene), options->run_directory,
+                                                options->backend);
       } else {
         const bool material_detail = scene.settings.material_detail;
-        inputs = RenderInputs::geometry(std::move(scene), material_detail, options->backend);
+        inputs =
+            render::RenderInputs::geometry(std::move(scene), material_detail, options->backend);
       }
       const render::Camera camera = view_camera(inputs->scene(), inputs->mesh(), options->camera);
-      const RenderInputsViewSource source(*inputs);
+      const viewer::RenderInputsViewSource source(*inputs);
       viewer::ViewState view{.mode = mode, .step = 0, .material_detail = inputs->material_detail()};
       if (!inputs->steps().empty())
-        view.step = static_cast<int>(default_step(inputs->step_times(), location));
+        view.step = static_cast<int>(render::default_step(inputs->step_times(), location));
 
       // Step 3: the window.
       const render::Renderer renderer(inputs->mesh(), inputs->render_tracer());
@@ -121,7 +122,7 @@ void add_view_command(CLI::App& app, CommandAction& action) {
       std::cout
           << "urbanray view: " << inputs->scene().name << ", " << source.step_count() << " step"
           << (source.step_count() == 1 ? "" : "s") << "; left drag orbits, right drag pans, scroll "
-          << "zooms; M or 1-6 mode, Left/Right time, D detail, S screenshot, R reset, Esc quits"
+          << "zooms; M or 1-9 mode, Left/Right time, D detail, S screenshot, R reset, Esc quits"
           << std::endl;
       viewer::run_viewer_window(session, window);
     };

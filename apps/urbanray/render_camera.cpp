@@ -2,6 +2,7 @@
 
 #include "core/input_error.h"
 #include "core/number_parsing.h"
+#include "render/overview_camera.h"
 
 namespace urbanray::cli {
 namespace {
@@ -94,6 +95,18 @@ render::Camera camera_from_options(const scene::Scene& scene, const CameraOption
     throw InputError(what + ": cannot render: " + *problem);
   }
   return camera;
+}
+
+render::Camera view_camera(const scene::Scene& scene, const mesh::Mesh& mesh,
+                           const CameraOptions& options) {
+  if (options.name || options.eye) return camera_from_options(scene, options);
+  if (!scene.cameras.empty()) {
+    CameraOptions first = options;
+    first.name = scene.cameras.front().name;
+    return camera_from_options(scene, first);
+  }
+  const ImageSize size = options.size ? parse_image_size(*options.size) : ImageSize{};
+  return render::overview_camera(mesh, size.width, size.height);
 }
 
 }  // namespace urbanray::cli

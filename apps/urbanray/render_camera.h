@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "core/vec.h"
+#include "mesh/mesh.h"
 #include "render/camera.h"
 #include "scene/scene.h"
 
@@ -40,5 +41,12 @@ struct CameraOptions {
 // render (render::Camera::problem()): else an InputError at the scene camera's element, or
 // naming the options. Exactly one of name and eye must be given (InputError otherwise).
 render::Camera camera_from_options(const scene::Scene& scene, const CameraOptions& options);
+
+// The camera `urbanray view` starts from: with --camera or --eye given, camera_from_options;
+// else the scene's first camera (with --size's size when given), else an overview of the whole
+// mesh (render/overview_camera.h) at --size (default 1280x720). Throws InputError as
+// camera_from_options does.
+render::Camera view_camera(const scene::Scene& scene, const mesh::Mesh& mesh,
+                           const CameraOptions& options);
 
 }  // namespace urbanray::cli

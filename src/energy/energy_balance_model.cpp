@@ -33,7 +33,7 @@ void EnergyBalanceModel::setup(simulation::Simulation& simulation) {
               "the simulation's elements are the model's");
   simulation::FieldState& state = simulation.state();
   net_radiation = state.add<double>("net_radiation", "W/m2");
-  sensible_heat = state.add<double>("sensible_heat", "W/m2");
+  sensible_heat = state.add<double>(kSensibleHeatField);
   storage = state.add<double>("storage_heat", "W/m2");
   inner_flux = state.add<double>("inner_heat_flux", "W/m2");
   residual = state.add<double>("energy_residual", "W/m2");

@@ -23,10 +23,34 @@
 #include "energy/conduction_solver.h"
 #include "mesh/element.h"
 #include "mesh/mesh.h"
+#include "simulation/field_descriptor.h"
 #include "simulation/model.h"
 #include "simulation/simulation.h"
 
 namespace urbanray::energy {
+
+// The fields the model publishes (simulation/field_descriptor.h).
+inline constexpr simulation::FieldDescriptor kSurfaceTemperatureField{
+    .name = "surface_temperature",
+    .unit = "K",
+    .label = "surface temperature",
+    .description = "temperature of the element's outer surface",
+    .colour_map = ColourMap::inferno,
+    .scope = simulation::FieldScope::element,
+    .timing = simulation::FieldTiming::per_step,
+    .mode = "temperature",
+    .fraction = false};
+inline constexpr simulation::FieldDescriptor kSensibleHeatField{
+    .name = "sensible_heat",
+    .unit = "W/m2",
+    .label = "sensible heat flux",
+    .description =
+        "heat the surface gives to the air by convection (positive away from the surface)",
+    .colour_map = ColourMap::viridis,
+    .scope = simulation::FieldScope::element,
+    .timing = simulation::FieldTiming::per_step,
+    .mode = "sensible_heat",
+    .fraction = false};
 
 struct EnergyBalanceSettings {
   double indoor_temperature_K = kDefaultPhysics.indoor_temperature_C + kZeroCelsius_K;

@@ -8,6 +8,7 @@
 #include "core/input_error.h"
 #include "core/number_format.h"
 #include "core/number_parsing.h"
+#include "simulation/field_descriptor.h"
 
 namespace urbanray::output {
 namespace {
@@ -41,21 +42,13 @@ std::string quoted(std::string_view text) { return "\"" + std::string(text) + "\
 
 }  // namespace
 
-std::vector<ElementSeriesColumn> standard_element_series_columns() {
-  return {{"surface_temperature", "K"},
-          {"absorbed_shortwave", "W/m2"},
-          {"incoming_longwave", "W/m2"},
-          {"sensible_heat", "W/m2"},
-          {"sunlit_fraction", ""}};
-}
-
 ElementSeriesWriter::ElementSeriesWriter(const mesh::Mesh& mesh, const mesh::ElementTable& elements,
                                          std::vector<ElementSeriesColumn> columns)
     : columns_(std::move(columns)) {
   header_ = kFixedHeader;
   std::vector<std::string> labels;
   for (const ElementSeriesColumn& column : columns_) {
-    std::string label = field_column_name(column.name, column.unit);
+    std::string label = simulation::column_name(column.name, column.unit);
     UR_CHECK(label != "time" && label != "element" && label != "patch" && label != "surface_kind",
              "a field is not labelled like a fixed column");
     for (const std::string& other : labels)

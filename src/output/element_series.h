@@ -3,7 +3,7 @@
 //   time,element,patch,surface_kind,<field columns>
 // time is the step's local time in ISO 8601 as the caller gives it; element and patch are ids
 // (ElementTable, Mesh::patches); surface_kind is wall, roof, ground or free; then one column
-// per field, in the order the writer was given, labelled field_column_name(name, unit)
+// per field, in the order the writer was given, labelled simulation::column_name(name, unit)
 // ("surface_temperature_K"). Numbers are the shortest text that reads back to the same
 // double, locale-independent. No field is ever quoted or empty, so any CSV reader, or a split
 // at commas, reads the file; read_element_series() reads it back into columns.
@@ -30,10 +30,6 @@ struct ElementSeriesColumn {
   std::string name;  // "surface_temperature"
   std::string unit;  // "K"
 };
-
-// The columns of the run's elements.csv, in order: surface temperature (K), absorbed
-// shortwave (W/m2), incoming longwave (W/m2), sensible heat flux (W/m2), sunlit fraction.
-std::vector<ElementSeriesColumn> standard_element_series_columns();
 
 class ElementSeriesWriter {
  public:

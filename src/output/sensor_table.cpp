@@ -29,25 +29,21 @@ void append_number(std::string& out, double value) {
 
 }  // namespace
 
-std::string sensor_table_csv(std::span<const SensorRow> rows) {
-  std::string csv(kSensorTableHeader);
+std::string sensor_table_csv(std::span<const simulation::FieldDescriptor* const> fields,
+                             std::span<const SensorRow> rows) {
+  std::string csv = "time,sensor";
+  for (const simulation::FieldDescriptor* field : fields)
+    csv += "," + simulation::column_name(*field);
   csv += '\n';
-  csv.reserve(csv.size() + rows.size() * 160);
+  csv.reserve(csv.size() + rows.size() * (40 + 12 * fields.size()));
   for (const SensorRow& row : rows) {
+    UR_CHECK_EQ(row.values.size(), fields.size(), "a value or an empty cell per sensor field");
     append_csv_field(csv, row.time_iso);
     csv += ',';
     append_csv_field(csv, row.sensor);
-    // K and L columns: six values each, empty for a plane sensor.
-    for (const auto* values : {&row.shortwave_W_m2, &row.longwave_W_m2}) {
-      for (const double value : *values) {
-        csv += ',';
-        if (row.six_directional) append_number(csv, value);
-      }
-    }
-    // The plane columns, empty for a six-directional sensor.
-    for (const double value : {row.plane_shortwave_W_m2, row.plane_longwave_W_m2}) {
+    for (const std::optional<double>& value : row.values) {
       csv += ',';
-      if (!row.six_directional) append_number(csv, value);
+      if (value) append_number(csv, *value);
     }
     csv += '\n';
   }

@@ -12,6 +12,7 @@
 #include "core/check.h"
 #include "core/number_format.h"
 #include "output/patch_mean.h"
+#include "simulation/field_descriptor.h"
 
 namespace urbanray::output {
 namespace {
@@ -147,7 +148,7 @@ std::string VtkPolyDataWriter::xml(std::span<const ElementFieldView> fields) con
   labels.reserve(fields.size());
   for (const ElementFieldView& field : fields) {
     UR_CHECK_EQ(field.values.size(), elements_.elements.size(), "a field has a value per element");
-    std::string label = field_column_name(field.name, field.unit);
+    std::string label = simulation::column_name(field.name, field.unit);
     UR_CHECK(label != kVtkPatchIdArray && label != kVtkSurfaceKindArray,
              "a field is not labelled like a patch array");
     for (const std::string& other : labels) {

@@ -5,7 +5,7 @@
 // A .vtp holds the mesh as it is: its vertices, shared, as Float32 points, and one polygon per
 // mesh primitive (a quad, or a triangle where the primitive stores v2 == v3), in primitive
 // order. Cell data, one value per polygon:
-//   - one Float64 array per field, named field_column_name(name, unit)
+//   - one Float64 array per field, named simulation::column_name(name, unit)
 //     ("surface_temperature_K"): the area-weighted mean of the elements of the polygon's patch
 //     (patch_mean.h);
 //   - "patch_id" (Int32): the polygon's patch;

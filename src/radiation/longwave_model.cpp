@@ -28,7 +28,7 @@ LongwaveModel::LongwaveModel(const viewfactor::ViewFactorModel& view_factors,
 void LongwaveModel::setup(simulation::Simulation& simulation) {
   const viewfactor::ViewFactors& vf = view_factors_.view_factors();
   solver_.emplace(surfaces_, vf.sky, vf.factors, settings_.exchange);
-  incoming = simulation.state().add<double>("incoming_longwave", "W/m2");
+  incoming = simulation.state().add<double>(kIncomingLongwaveField);
   outgoing = simulation.state().add<double>("outgoing_longwave", "W/m2");
 }
 

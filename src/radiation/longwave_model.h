@@ -9,11 +9,24 @@
 #include "materials/material_catalog.h"
 #include "radiation/element_surfaces.h"
 #include "radiation/longwave.h"
+#include "simulation/field_descriptor.h"
 #include "simulation/model.h"
 #include "simulation/simulation.h"
 #include "viewfactor/view_factor_model.h"
 
 namespace urbanray::radiation {
+
+// The field the model publishes (simulation/field_descriptor.h).
+inline constexpr simulation::FieldDescriptor kIncomingLongwaveField{
+    .name = "incoming_longwave",
+    .unit = "W/m2",
+    .label = "incoming longwave",
+    .description = "longwave arriving from the sky and from other surfaces",
+    .colour_map = ColourMap::viridis,
+    .scope = simulation::FieldScope::element,
+    .timing = simulation::FieldTiming::per_step,
+    .mode = "longwave",
+    .fraction = false};
 
 struct LongwaveSettings {
   ExchangeSettings exchange;

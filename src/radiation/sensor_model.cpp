@@ -8,6 +8,19 @@
 
 namespace urbanray::radiation {
 
+std::optional<double> sensor_field_value(const SensorReading& reading, bool six_directional,
+                                         std::size_t field) {
+  UR_CHECK_LT(field, kSensorFields.size(), "a sensor field");
+  constexpr std::size_t kDirections = kSixDirections.size();
+  if (field < 2 * kDirections) {
+    if (!six_directional) return std::nullopt;
+    return field < kDirections ? reading.shortwave_W_m2[field]
+                               : reading.longwave_W_m2[field - kDirections];
+  }
+  if (six_directional) return std::nullopt;
+  return field == 2 * kDirections ? reading.plane_shortwave_W_m2 : reading.plane_longwave_W_m2;
+}
+
 SensorModel::SensorModel(std::vector<SensorPoint> sensors,
                          const viewfactor::ViewFactorModel& view_factors,
                          const ShortwaveModel& shortwave, const LongwaveModel& longwave,

@@ -16,7 +16,9 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,7 @@
 #include "core/vec.h"
 #include "radiation/longwave_model.h"
 #include "radiation/shortwave_model.h"
+#include "simulation/field_descriptor.h"
 #include "simulation/model.h"
 #include "viewfactor/point_view.h"
 #include "viewfactor/view_factor_model.h"
@@ -51,6 +54,159 @@ struct SensorReading {
   double plane_shortwave_W_m2 = 0.0;
   double plane_longwave_W_m2 = 0.0;
 };
+
+// The fields a sensor publishes each step (simulation/field_descriptor.h), in the order of
+// sensors.csv's columns: K (shortwave) and L (longwave) received from above (down), below
+// (up), north, east, south and west by a six-directional sensor, then the irradiance on a
+// plane sensor's plane. A sensor has the first twelve or the last two.
+inline constexpr std::array<simulation::FieldDescriptor, 14> kSensorFields{{
+    simulation::FieldDescriptor{
+        .name = "Kdown",
+        .unit = "W/m2",
+        .label = "shortwave from above",
+        .description =
+            "shortwave received from above by the upward-facing plane of a six-directional sensor",
+        .colour_map = ColourMap::viridis,
+        .scope = simulation::FieldScope::sensor,
+        .timing = simulation::FieldTiming::per_step,
+        .mode = "",
+        .fraction = false},
+    simulation::FieldDescriptor{.name = "Kup",
+                                .unit = "W/m2",
+                                .label = "shortwave from below",
+                                .description = "shortwave received from below by the "
+                                               "downward-facing plane of a six-directional sensor",
+                                .colour_map = ColourMap::viridis,
+                                .scope = simulation::FieldScope::sensor,
+                                .timing = simulation::FieldTiming::per_step,
+                                .mode = "",
+                                .fraction = false},
+    simulation::FieldDescriptor{
+        .name = "Kn",
+        .unit = "W/m2",
+        .label = "shortwave from the north",
+        .description = "shortwave received by the plane facing north of a six-directional sensor",
+        .colour_map = ColourMap::viridis,
+        .scope = simulation::FieldScope::sensor,
+        .timing = simulation::FieldTiming::per_step,
+        .mode = "",
+        .fraction = false},
+    simulation::FieldDescriptor{
+        .name = "Ke",
+        .unit = "W/m2",
+        .label = "shortwave from the east",
+        .description = "shortwave received by the plane facing east of a six-directional sensor",
+        .colour_map = ColourMap::viridis,
+        .scope = simulation::FieldScope::sensor,
+        .timing = simulation::FieldTiming::per_step,
+        .mode = "",
+        .fraction = false},
+    simulation::FieldDescriptor{
+        .name = "Ks",
+        .unit = "W/m2",
+        .label = "shortwave from the south",
+        .description = "shortwave received by the plane facing south of a six-directional sensor",
+        .colour_map = ColourMap::viridis,
+        .scope = simulation::FieldScope::sensor,
+        .timing = simulation::FieldTiming::per_step,
+        .mode = "",
+        .fraction = false},
+    simulation::FieldDescriptor{
+        .name = "Kw",
+        .unit = "W/m2",
+        .label = "shortwave from the west",
+        .description = "shortwave received by the plane facing west of a six-directional sensor",
+        .colour_map = ColourMap::viridis,
+        .scope = simulation::FieldScope::sensor,
+        .timing = simulation::FieldTiming::per_step,
+        .mode = "",
+        .fraction = false},
+    simulation::FieldDescriptor{
+        .name = "Ldown",
+        .unit = "W/m2",
+        .label = "longwave from above",
+        .description =
+            "longwave received from above by the upward-facing plane of a six-directional sensor",
+        .colour_map = ColourMap::viridis,
+        .scope = simulation::FieldScope::sensor,
+        .timing = simulation::FieldTiming::per_step,
+        .mode = "",
+        .fraction = false},
+    simulation::FieldDescriptor{
+        .name = "Lup",
+        .unit = "W/m2",
+        .label = "longwave from below",
+        .description =
+            "longwave received from below by the downward-facing plane of a six-directional sensor",
+        .colour_map = ColourMap::viridis,
+        .scope = simulation::FieldScope::sensor,
+        .timing = simulation::FieldTiming::per_step,
+        .mode = "",
+        .fraction = false},
+    simulation::FieldDescriptor{
+        .name = "Ln",
+        .unit = "W/m2",
+        .label = "longwave from the north",
+        .description = "longwave received by the plane facing north of a six-directional sensor",
+        .colour_map = ColourMap::viridis,
+        .scope = simulation::FieldScope::sensor,
+        .timing = simulation::FieldTiming::per_step,
+        .mode = "",
+        .fraction = false},
+    simulation::FieldDescriptor{
+        .name = "Le",
+        .unit = "W/m2",
+        .label = "longwave from the east",
+        .description = "longwave received by the plane facing east of a six-directional sensor",
+        .colour_map = ColourMap::viridis,
+        .scope = simulation::FieldScope::sensor,
+        .timing = simulation::FieldTiming::per_step,
+        .mode = "",
+        .fraction = false},
+    simulation::FieldDescriptor{
+        .name = "Ls",
+        .unit = "W/m2",
+        .label = "longwave from the south",
+        .description = "longwave received by the plane facing south of a six-directional sensor",
+        .colour_map = ColourMap::viridis,
+        .scope = simulation::FieldScope::sensor,
+        .timing = simulation::FieldTiming::per_step,
+        .mode = "",
+        .fraction = false},
+    simulation::FieldDescriptor{
+        .name = "Lw",
+        .unit = "W/m2",
+        .label = "longwave from the west",
+        .description = "longwave received by the plane facing west of a six-directional sensor",
+        .colour_map = ColourMap::viridis,
+        .scope = simulation::FieldScope::sensor,
+        .timing = simulation::FieldTiming::per_step,
+        .mode = "",
+        .fraction = false},
+    simulation::FieldDescriptor{.name = "shortwave",
+                                .unit = "W/m2",
+                                .label = "shortwave on the plane",
+                                .description = "shortwave received by a plane sensor",
+                                .colour_map = ColourMap::viridis,
+                                .scope = simulation::FieldScope::sensor,
+                                .timing = simulation::FieldTiming::per_step,
+                                .mode = "",
+                                .fraction = false},
+    simulation::FieldDescriptor{.name = "longwave",
+                                .unit = "W/m2",
+                                .label = "longwave on the plane",
+                                .description = "longwave received by a plane sensor",
+                                .colour_map = ColourMap::viridis,
+                                .scope = simulation::FieldScope::sensor,
+                                .timing = simulation::FieldTiming::per_step,
+                                .mode = "",
+                                .fraction = false},
+}};
+
+// The value of kSensorFields[field] in a reading of a sensor of that kind; nothing for the
+// fields a sensor of its kind does not have.
+std::optional<double> sensor_field_value(const SensorReading& reading, bool six_directional,
+                                         std::size_t field);
 
 struct SensorSettings {
   int rays = kDefaultPhysics.sensor_rays;  // per sensor plane

@@ -38,11 +38,11 @@ void ShortwaveModel::setup(simulation::Simulation& simulation) {
   simulation::FieldState& state = simulation.state();
   direct = state.add<double>("direct_shortwave", "W/m2");
   diffuse = state.add<double>("diffuse_shortwave", "W/m2");
-  reflected = state.add<double>("reflected_shortwave", "W/m2");
-  absorbed = state.add<double>("absorbed_shortwave", "W/m2");
+  reflected = state.add<double>(kReflectedShortwaveField);
+  absorbed = state.add<double>(kAbsorbedShortwaveField);
   outgoing = state.add<double>("outgoing_shortwave", "W/m2");
-  mirrored = state.add<double>("mirrored_shortwave", "W/m2");
-  transmitted = state.add<double>("transmitted_shortwave", "W/m2");
+  mirrored = state.add<double>(kMirroredShortwaveField);
+  transmitted = state.add<double>(kTransmittedShortwaveField);
 }
 
 void ShortwaveModel::step(simulation::Simulation& simulation, const simulation::StepContext& step) {

@@ -10,12 +10,57 @@
 #include "radiation/element_surfaces.h"
 #include "radiation/shortwave.h"
 #include "radiation/sky_patch_radiance.h"
+#include "simulation/field_descriptor.h"
 #include "simulation/model.h"
 #include "simulation/simulation.h"
 #include "sky/perez_sky.h"
 #include "viewfactor/view_factor_model.h"
 
 namespace urbanray::radiation {
+
+// The fields the model publishes (simulation/field_descriptor.h), W/m2 of element area.
+inline constexpr simulation::FieldDescriptor kAbsorbedShortwaveField{
+    .name = "absorbed_shortwave",
+    .unit = "W/m2",
+    .label = "absorbed shortwave",
+    .description =
+        "shortwave absorbed by the element: direct, diffuse sky and reflected, less what it "
+        "reflects and transmits",
+    .colour_map = ColourMap::viridis,
+    .scope = simulation::FieldScope::element,
+    .timing = simulation::FieldTiming::per_step,
+    .mode = "shortwave",
+    .fraction = false};
+inline constexpr simulation::FieldDescriptor kReflectedShortwaveField{
+    .name = "reflected_shortwave",
+    .unit = "W/m2",
+    .label = "reflected shortwave",
+    .description = "shortwave arriving from other surfaces by diffuse reflection (radiosity)",
+    .colour_map = ColourMap::viridis,
+    .scope = simulation::FieldScope::element,
+    .timing = simulation::FieldTiming::per_step,
+    .mode = "reflected_shortwave",
+    .fraction = false};
+inline constexpr simulation::FieldDescriptor kMirroredShortwaveField{
+    .name = "mirrored_shortwave",
+    .unit = "W/m2",
+    .label = "mirrored shortwave",
+    .description = "direct sun arriving by mirror reflection off glass",
+    .colour_map = ColourMap::viridis,
+    .scope = simulation::FieldScope::element,
+    .timing = simulation::FieldTiming::per_step,
+    .mode = "mirrored_shortwave",
+    .fraction = false};
+inline constexpr simulation::FieldDescriptor kTransmittedShortwaveField{
+    .name = "transmitted_shortwave",
+    .unit = "W/m2",
+    .label = "transmitted shortwave",
+    .description = "shortwave transmitted through glazing into the building",
+    .colour_map = ColourMap::viridis,
+    .scope = simulation::FieldScope::element,
+    .timing = simulation::FieldTiming::per_step,
+    .mode = "transmitted_shortwave",
+    .fraction = false};
 
 struct ShortwaveSettings {
   DiffuseSky sky = kDefaultPhysics.sky;

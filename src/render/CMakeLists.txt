@@ -1,8 +1,11 @@
 # The render module: camera rays into the same mesh, face layouts and element fields the
-# physics uses -> visual and false-colour images (docs/rendering.md).
+# physics uses -> visual and false-colour images (docs/rendering.md); the modes a picture can
+# show (the run's published fields) and the inputs it is made from: a finished run, a
+# simulation on the spot, or the geometry alone.
 urbanray_module(render
   SOURCES
     camera.cpp
+    overview_camera.cpp
     srgb.cpp
     image_film.cpp
     colour_maps.cpp
@@ -15,6 +18,10 @@ urbanray_module(render
     camera_samples.cpp
     renderer.cpp
     render_mode.cpp
-  PUBLIC_DEPS urbanray::core urbanray::materials urbanray::mesh urbanray::rt
+    picture_time.cpp
+    render_inputs.cpp
+  PUBLIC_DEPS urbanray::core urbanray::materials urbanray::scene urbanray::sky urbanray::mesh
+              urbanray::rt urbanray::simulation urbanray::viewfactor urbanray::pipeline
+              urbanray::output
   PRIVATE_DEPS TBB::tbb
 )

@@ -32,16 +32,6 @@ std::uint8_t to_byte(double encoded) {
 
 }  // namespace
 
-std::string_view to_string(ColourMap map) {
-  return map == ColourMap::inferno ? "inferno" : "viridis";
-}
-
-std::optional<ColourMap> colour_map_from_string(std::string_view name) {
-  if (name == "viridis") return ColourMap::viridis;
-  if (name == "inferno") return ColourMap::inferno;
-  return std::nullopt;
-}
-
 std::array<float, 3> colour_map_entry(ColourMap map, int i) {
   UR_CHECK(i >= 0 && i < kColourMapEntries, "colour-map entry within the table");
   return table_of(map)[static_cast<std::size_t>(i)];

@@ -7,16 +7,16 @@
 #include <optional>
 #include <string_view>
 
+#include "core/colour_map_name.h"
 #include "materials/image.h"
 #include "render/srgb.h"
 
 namespace urbanray::render {
 
-enum class ColourMap : std::uint8_t { viridis, inferno };
-
-std::string_view to_string(ColourMap map);
-// "viridis" or "inferno"; nothing for any other name.
-std::optional<ColourMap> colour_map_from_string(std::string_view name);
+// The choice of map and its names (core/colour_map_name.h).
+using urbanray::colour_map_from_string;
+using urbanray::ColourMap;
+using urbanray::to_string;
 
 inline constexpr int kColourMapEntries = 256;
 

@@ -1,48 +1,60 @@
 #include "render/render_mode.h"
 
 #include "core/check.h"
+#include "pipeline/field_registry.h"
 
 namespace urbanray::render {
 
-std::string_view to_string(RenderMode mode) {
-  switch (mode) {
-    case RenderMode::visual: return "visual";
-    case RenderMode::temperature: return "temperature";
-    case RenderMode::shortwave: return "shortwave";
-    case RenderMode::longwave: return "longwave";
-    case RenderMode::sky_view: return "sky_view";
-    case RenderMode::sunlit: return "sunlit";
-  }
-  UR_CHECK(false, "a known render mode");
-  return {};
+RenderMode RenderMode::of(const simulation::FieldDescriptor& field) {
+  UR_CHECK(field.scope == simulation::FieldScope::element && !field.mode.empty(),
+           "a mode shows a per-element field with a mode name");
+  RenderMode mode;
+  mode.field_ = &field;
+  return mode;
+}
+
+const simulation::FieldDescriptor& RenderMode::field() const {
+  UR_CHECK(field_ != nullptr, "a field mode has a field");
+  return *field_;
+}
+
+std::string_view RenderMode::name() const { return field_ == nullptr ? "visual" : field_->mode; }
+
+std::span<const RenderMode> render_modes() {
+  static const std::vector<RenderMode> modes = [] {
+    std::vector<RenderMode> list{RenderMode::visual()};
+    for (const simulation::FieldDescriptor* field :
+         pipeline::run_fields(simulation::FieldScope::element)) {
+      list.push_back(RenderMode::of(*field));
+    }
+    return list;
+  }();
+  return modes;
 }
 
 std::optional<RenderMode> render_mode_from_string(std::string_view name) {
-  for (const RenderMode mode : kRenderModes) {
-    if (to_string(mode) == name) return mode;
+  for (const RenderMode mode : render_modes()) {
+    if (mode.name() == name) return mode;
   }
   return std::nullopt;
 }
 
+std::vector<std::string> render_mode_name_list() {
+  std::vector<std::string> names;
+  for (const RenderMode mode : render_modes()) names.emplace_back(mode.name());
+  return names;
+}
+
 std::string render_mode_names() {
   std::string names;
-  for (const RenderMode mode : kRenderModes) {
-    names += (names.empty() ? "" : ", ") + std::string(to_string(mode));
+  for (const RenderMode mode : render_modes()) {
+    names += (names.empty() ? "" : ", ") + std::string(mode.name());
   }
   return names;
 }
 
-FieldDescription field_description(RenderMode mode) {
-  switch (mode) {
-    case RenderMode::temperature: return {"surface temperature", "K", "surface_temperature_K"};
-    case RenderMode::shortwave: return {"absorbed shortwave", "W/m2", "absorbed_shortwave_W_m2"};
-    case RenderMode::longwave: return {"incoming longwave", "W/m2", "incoming_longwave_W_m2"};
-    case RenderMode::sky_view: return {"sky view factor", "-", ""};
-    case RenderMode::sunlit: return {"sunlit fraction", "-", "sunlit_fraction"};
-    case RenderMode::visual: break;
-  }
-  UR_CHECK(false, "a field mode has a field");
-  return {};
+bool is_step_field_mode(RenderMode mode) {
+  return !mode.is_visual() && mode.field().timing == simulation::FieldTiming::per_step;
 }
 
 }  // namespace urbanray::render

@@ -1,53 +1,55 @@
 // What a picture of `urbanray render` (and `urbanray view`) shows: the visual mode (textures,
-// sun and shadows) or one per-element field of the physics in false colour. Each field mode
-// names the quantity, its colour-bar label and unit, and the elements.csv column it reads.
+// sun and shadows) or one per-element field of the physics in false colour. The field modes
+// are the run's published per-element fields (pipeline/field_registry.h), each named by its
+// descriptor's short mode name and labelled, coloured and unit-marked by it: a field a model
+// publishes is a mode without anything here changing.
 #pragma once
 
-#include <array>
-#include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "simulation/field_descriptor.h"
 
 namespace urbanray::render {
 
-enum class RenderMode : std::uint8_t {
-  visual,       // textures, sun with shadows, sky light (render::Renderer::render_visual)
-  temperature,  // surface temperature, K
-  shortwave,    // absorbed shortwave (direct + diffuse + reflected), W/m2
-  longwave,     // incoming longwave (sky + surfaces), W/m2
-  sky_view,     // sky view factor, -
-  sunlit,       // sunlit fraction of the element's sample points, -
+class RenderMode {
+ public:
+  // The visual mode.
+  constexpr RenderMode() = default;
+  static constexpr RenderMode visual() { return RenderMode(); }
+  // The false-colour mode of a published per-element field.
+  static RenderMode of(const simulation::FieldDescriptor& field);
+
+  constexpr bool is_visual() const { return field_ == nullptr; }
+  // The field a field mode shows. Requires !is_visual().
+  const simulation::FieldDescriptor& field() const;
+  // "visual", or the field's mode name ("temperature", "sky_view", ...).
+  std::string_view name() const;
+
+  constexpr bool operator==(const RenderMode&) const = default;
+
+ private:
+  const simulation::FieldDescriptor* field_ = nullptr;
 };
 
-inline constexpr std::array<RenderMode, 6> kRenderModes{
-    RenderMode::visual,   RenderMode::temperature, RenderMode::shortwave,
-    RenderMode::longwave, RenderMode::sky_view,    RenderMode::sunlit};
-
-// "visual", "temperature", "shortwave", "longwave", "sky_view", "sunlit".
-std::string_view to_string(RenderMode mode);
+// Every mode: visual, then the run's per-element fields in registry order.
+std::span<const RenderMode> render_modes();
 // The mode of that name; nothing for any other text.
 std::optional<RenderMode> render_mode_from_string(std::string_view name);
-// "visual, temperature, shortwave, longwave, sky_view, sunlit": for help and error texts.
+// The modes' names, in order: for the command line's choices.
+std::vector<std::string> render_mode_name_list();
+// "visual, temperature, shortwave, ...": for help and error texts.
 std::string render_mode_names();
 
+inline std::string_view to_string(RenderMode mode) { return mode.name(); }
+
 // Every mode but visual shows a per-element field.
-constexpr bool is_field_mode(RenderMode mode) { return mode != RenderMode::visual; }
-// The field modes whose values change from step to step (all but visual and sky_view): they
-// need a finished run or a simulation up to the step.
-constexpr bool is_step_field_mode(RenderMode mode) {
-  return mode != RenderMode::visual && mode != RenderMode::sky_view;
-}
-
-struct FieldDescription {
-  std::string_view label;  // the colour bar's title: "surface temperature"
-  std::string_view unit;   // "K", "W/m2", "-" for a fraction
-  // The column of elements.csv (docs/outputs.md) holding it; empty for sky_view, which is not
-  // a time series (it is a property of the geometry).
-  std::string_view column;
-};
-
-// The field a field mode shows. Requires is_field_mode(mode).
-FieldDescription field_description(RenderMode mode);
+inline bool is_field_mode(RenderMode mode) { return !mode.is_visual(); }
+// The field modes whose values change from step to step (all but visual and the fields fixed
+// for a run, such as the sky view factor): they need a finished run or a simulation.
+bool is_step_field_mode(RenderMode mode);
 
 }  // namespace urbanray::render

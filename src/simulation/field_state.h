@@ -1,11 +1,14 @@
 // The per-element state a simulation's models share: typed fields, one value per element.
 // Models reach a field through its typed handle (Field<T>), never by name: the producer
-// registers it and hands the handle to whoever reads it. Names and units are kept only for
-// output headers and messages.
+// registers it and hands the handle to whoever reads it. A field a model publishes for users
+// (simulation/field_descriptor.h) is registered with its descriptor, and found by it
+// (find): the recorder and the outputs take every published field from here. Names and units
+// of the others are kept only for messages.
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -13,6 +16,7 @@
 #include <vector>
 
 #include "core/check.h"
+#include "simulation/field_descriptor.h"
 
 namespace urbanray::simulation {
 
@@ -32,16 +36,20 @@ class FieldState {
   // and `unit` (e.g. "K") label it in outputs; a name may be registered once.
   template <typename T>
   Field<T> add(std::string_view name, std::string_view unit, T initial = T{}) {
-    for (const auto& field : fields_) {
-      UR_CHECK(field->name != name, "a field name is registered once");
-    }
-    auto storage = std::make_unique<Storage<T>>();
-    storage->name = name;
-    storage->unit = unit;
-    storage->values.assign(element_count_, initial);
-    fields_.push_back(std::move(storage));
-    return Field<T>{static_cast<std::uint32_t>(fields_.size() - 1)};
+    return add_storage<T>(name, unit, nullptr, initial);
   }
+  // A published field: named by its descriptor, which must be of scope element; each
+  // descriptor is registered once.
+  template <typename T>
+  Field<T> add(const FieldDescriptor& published, T initial = T{}) {
+    UR_CHECK(published.scope == FieldScope::element, "a per-element field");
+    return add_storage<T>(published.name, published.unit, &published, initial);
+  }
+
+  // The published field of that descriptor (by identity, not by name), if it was registered.
+  std::optional<Field<double>> find(const FieldDescriptor& published) const;
+  // The descriptors of every published field, in registration order.
+  std::vector<const FieldDescriptor*> published() const;
 
   template <typename T>
   std::span<T> values(Field<T> field) {
@@ -66,12 +74,28 @@ class FieldState {
     virtual const std::type_info& type() const = 0;
     std::string name;
     std::string unit;
+    const FieldDescriptor* published = nullptr;
   };
   template <typename T>
   struct Storage final : StorageBase {
     const std::type_info& type() const override { return typeid(T); }
     std::vector<T> values;
   };
+
+  template <typename T>
+  Field<T> add_storage(std::string_view name, std::string_view unit,
+                       const FieldDescriptor* published, T initial) {
+    for (const auto& field : fields_) {
+      UR_CHECK(field->name != name, "a field name is registered once");
+    }
+    auto storage = std::make_unique<Storage<T>>();
+    storage->name = name;
+    storage->unit = unit;
+    storage->published = published;
+    storage->values.assign(element_count_, initial);
+    fields_.push_back(std::move(storage));
+    return Field<T>{static_cast<std::uint32_t>(fields_.size() - 1)};
+  }
 
   template <typename T>
   Storage<T>& storage(Field<T> field) {

@@ -22,23 +22,42 @@ Simulation::Simulation(const mesh::Mesh& mesh, std::size_t element_count,
 }
 
 void Simulation::run(const std::function<void(std::size_t, std::size_t)>& progress) {
-  seconds_.assign(models_.size(), 0.0);
-  using Clock = std::chrono::steady_clock;
-  // Each phase through every model in order, timing each model's share.
-  const auto for_each_model = [&](auto&& call) {
-    for (std::size_t m = 0; m < models_.size(); ++m) {
-      const auto start = Clock::now();
-      call(*models_[m]);
-      seconds_[m] += std::chrono::duration<double>(Clock::now() - start).count();
-    }
-  };
-  for_each_model([&](Model& model) { model.setup(*this); });
-  for_each_model([&](Model& model) { model.initialise(*this); });
+  start();
   for (std::size_t i = 0; i < forcing_.size(); ++i) {
-    const StepContext step{i, forcing_.size(), step_s_, &forcing_[i], i < spin_up_steps_};
-    for_each_model([&](Model& model) { model.step(*this, step); });
+    run_step(i);
     if (progress) progress(i + 1, forcing_.size());
   }
+  finish();
+}
+
+// Each phase through every model in order, timing each model's share.
+template <typename Call>
+void Simulation::for_each_model(Call&& call) {
+  using Clock = std::chrono::steady_clock;
+  for (std::size_t m = 0; m < models_.size(); ++m) {
+    const auto start = Clock::now();
+    call(*models_[m]);
+    seconds_[m] += std::chrono::duration<double>(Clock::now() - start).count();
+  }
+}
+
+void Simulation::start() {
+  UR_CHECK(!started_, "a simulation starts once");
+  started_ = true;
+  seconds_.assign(models_.size(), 0.0);
+  for_each_model([&](Model& model) { model.setup(*this); });
+  for_each_model([&](Model& model) { model.initialise(*this); });
+}
+
+void Simulation::run_step(std::size_t index) {
+  UR_CHECK(started_, "a simulation is started before its steps");
+  UR_CHECK_LT(index, forcing_.size(), "a step of the forcing");
+  const StepContext step{index, forcing_.size(), step_s_, &forcing_[index], index < spin_up_steps_};
+  for_each_model([&](Model& model) { model.step(*this, step); });
+}
+
+void Simulation::finish() {
+  UR_CHECK(started_, "a simulation is started before it finishes");
   for_each_model([&](Model& model) { model.finish(*this); });
 }
 

@@ -38,6 +38,13 @@ class Simulation {
   // `progress`, when given, is called after each step with (steps done, steps in all).
   void run(const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+  // run() in parts, for callers that step on their own (benchmarks, viewers): start() once,
+  // then run_step(i) for steps in order (a step may be repeated: a spin-up step evolves the
+  // models' state but records nothing), then finish() once.
+  void start();
+  void run_step(std::size_t index);
+  void finish();
+
   const mesh::Mesh& mesh() const { return mesh_; }
   const rt::RayTracer& ray_tracer() const { return tracer_; }
   const std::vector<sky::ForcingStep>& forcing() const { return forcing_; }
@@ -62,6 +69,10 @@ class Simulation {
   FieldState state_;
   std::vector<std::unique_ptr<Model>> models_;
   std::vector<double> seconds_;
+  bool started_ = false;
+
+  template <typename Call>
+  void for_each_model(Call&& call);
 };
 
 }  // namespace urbanray::simulation

@@ -15,6 +15,7 @@ urbanray_module(viewer
     viewer_session.cpp
     screenshot_path.cpp
     viewer_window.cpp
+    render_inputs_view_source.cpp
   PUBLIC_DEPS urbanray::render urbanray::mesh urbanray::materials urbanray::core
   PRIVATE_DEPS glfw OpenGL::GL
 )

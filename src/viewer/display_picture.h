@@ -22,7 +22,7 @@ materials::Image display_picture(const render::ImageFilm& film, int width, int h
 // What the status line says.
 struct StatusLine {
   double frames_per_second = 0.0;  // 0: not measured yet
-  render::RenderMode mode = render::RenderMode::visual;
+  render::RenderMode mode;         // visual unless set
   std::string step_label;
   int step = 0, step_count = 1;
   int samples_per_pixel = 0, sample_cap = 1;

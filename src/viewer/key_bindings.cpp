@@ -9,17 +9,25 @@ std::optional<ViewAction> action_for_key(int glfw_key) {
   switch (glfw_key) {
     case GLFW_KEY_M: return ViewAction::next_mode;
     case GLFW_KEY_1:
-    case GLFW_KEY_KP_1: return ViewAction::show_visual;
+    case GLFW_KEY_KP_1: return ViewAction::show_mode_1;
     case GLFW_KEY_2:
-    case GLFW_KEY_KP_2: return ViewAction::show_temperature;
+    case GLFW_KEY_KP_2: return ViewAction::show_mode_2;
     case GLFW_KEY_3:
-    case GLFW_KEY_KP_3: return ViewAction::show_shortwave;
+    case GLFW_KEY_KP_3: return ViewAction::show_mode_3;
     case GLFW_KEY_4:
-    case GLFW_KEY_KP_4: return ViewAction::show_longwave;
+    case GLFW_KEY_KP_4: return ViewAction::show_mode_4;
     case GLFW_KEY_5:
-    case GLFW_KEY_KP_5: return ViewAction::show_sky_view;
+    case GLFW_KEY_KP_5: return ViewAction::show_mode_5;
     case GLFW_KEY_6:
-    case GLFW_KEY_KP_6: return ViewAction::show_sunlit;
+    case GLFW_KEY_KP_6: return ViewAction::show_mode_6;
+    case GLFW_KEY_7:
+    case GLFW_KEY_KP_7: return ViewAction::show_mode_7;
+    case GLFW_KEY_8:
+    case GLFW_KEY_KP_8: return ViewAction::show_mode_8;
+    case GLFW_KEY_9:
+    case GLFW_KEY_KP_9: return ViewAction::show_mode_9;
+    case GLFW_KEY_0:
+    case GLFW_KEY_KP_0: return ViewAction::show_mode_10;
     case GLFW_KEY_LEFT:
     case GLFW_KEY_COMMA: return ViewAction::previous_step;
     case GLFW_KEY_RIGHT:

@@ -39,23 +39,34 @@ ActionOutcome step_by(ViewState& state, int delta, int step_count) {
 
 }  // namespace
 
+std::optional<render::RenderMode> mode_of_action(ViewAction action) {
+  const int first = static_cast<int>(ViewAction::show_mode_1);
+  const int number = static_cast<int>(action) - first + 1;
+  if (number < 1 || number > 10) return std::nullopt;
+  const std::span<const render::RenderMode> modes = render::render_modes();
+  if (static_cast<std::size_t>(number) > modes.size()) return std::nullopt;
+  return modes[static_cast<std::size_t>(number - 1)];
+}
+
 ActionOutcome apply(ViewState& state, ViewAction action, const ViewChoices& choices) {
   const std::span<const render::RenderMode> available_modes = choices.modes;
   const int step_count = choices.step_count;
   switch (action) {
     case ViewAction::next_mode: return next_mode(state, available_modes);
-    case ViewAction::show_visual:
-      return select_mode(state, render::RenderMode::visual, available_modes);
-    case ViewAction::show_temperature:
-      return select_mode(state, render::RenderMode::temperature, available_modes);
-    case ViewAction::show_shortwave:
-      return select_mode(state, render::RenderMode::shortwave, available_modes);
-    case ViewAction::show_longwave:
-      return select_mode(state, render::RenderMode::longwave, available_modes);
-    case ViewAction::show_sky_view:
-      return select_mode(state, render::RenderMode::sky_view, available_modes);
-    case ViewAction::show_sunlit:
-      return select_mode(state, render::RenderMode::sunlit, available_modes);
+    case ViewAction::show_mode_1:
+    case ViewAction::show_mode_2:
+    case ViewAction::show_mode_3:
+    case ViewAction::show_mode_4:
+    case ViewAction::show_mode_5:
+    case ViewAction::show_mode_6:
+    case ViewAction::show_mode_7:
+    case ViewAction::show_mode_8:
+    case ViewAction::show_mode_9:
+    case ViewAction::show_mode_10: {
+      const std::optional<render::RenderMode> mode = mode_of_action(action);
+      if (!mode) return {false, "no mode of that number (M cycles through the modes)"};
+      return select_mode(state, *mode, available_modes);
+    }
     case ViewAction::previous_step: return step_by(state, -1, step_count);
     case ViewAction::next_step: return step_by(state, +1, step_count);
     case ViewAction::toggle_detail:

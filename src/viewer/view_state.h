@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,7 @@
 namespace urbanray::viewer {
 
 struct ViewState {
-  render::RenderMode mode = render::RenderMode::visual;
+  render::RenderMode mode;      // visual unless set
   int step = 0;                 // index into the source's steps
   bool material_detail = true;  // fields per element (windows apart) or per-patch means
   constexpr bool operator==(const ViewState&) const = default;
@@ -19,13 +20,19 @@ struct ViewState {
 
 // What a key asks for (key_bindings.h maps GLFW key codes to these).
 enum class ViewAction : std::uint8_t {
-  next_mode,    // cycle through the modes the source has
-  show_visual,  // select a mode directly
-  show_temperature,
-  show_shortwave,
-  show_longwave,
-  show_sky_view,
-  show_sunlit,
+  next_mode,  // cycle through the modes the source has
+  // Select mode n of render::render_modes() directly (1: visual, 2: temperature, ...; keys 1-9
+  // and 0 for the tenth).
+  show_mode_1,
+  show_mode_2,
+  show_mode_3,
+  show_mode_4,
+  show_mode_5,
+  show_mode_6,
+  show_mode_7,
+  show_mode_8,
+  show_mode_9,
+  show_mode_10,
   previous_step,
   next_step,
   toggle_detail,
@@ -43,15 +50,19 @@ struct ActionOutcome {
 // What the state can be set to, as the view source has it.
 struct ViewChoices {
   std::vector<render::RenderMode> modes{
-      render::RenderMode::visual};  // in cycling order, visual first
-  int step_count = 1;               // >= 1
-  bool material_detail = true;      // whether per-element fields differ from per-patch ones
+      render::RenderMode::visual()};  // in cycling order, visual first
+  int step_count = 1;                 // >= 1
+  bool material_detail = true;        // whether per-element fields differ from per-patch ones
 };
 
+// The mode a show_mode_n action selects (render::render_modes()[n - 1]); nothing when there
+// are fewer modes, or for another action.
+std::optional<render::RenderMode> mode_of_action(ViewAction action);
+
 // Applies an action to the state: modes cycle through choices.modes (in their order), a mode
-// not among them is refused with a notice, steps wrap around [0, step_count), detail toggles
-// (refused with a notice in a field mode when the source has none). Screenshot, reset and quit
-// leave the state as it is.
+// not among them (or a mode number past the last) is refused with a notice, steps wrap around [0,
+// step_count), detail toggles (refused with a notice in a field mode when the source has none).
+// Screenshot, reset and quit leave the state as it is.
 ActionOutcome apply(ViewState& state, ViewAction action, const ViewChoices& choices);
 
 }  // namespace urbanray::viewer

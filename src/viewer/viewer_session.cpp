@@ -15,7 +15,7 @@ constexpr double kFrameRateSmoothing = 0.2;
 ViewChoices choices_of(const ViewSource& source) {
   ViewChoices choices;
   choices.modes.clear();
-  for (const render::RenderMode mode : render::kRenderModes) {
+  for (const render::RenderMode mode : render::render_modes()) {
     if (!is_field_mode(mode) || source.has_field(mode)) choices.modes.push_back(mode);
   }
   choices.step_count = source.step_count();

@@ -32,7 +32,10 @@ void ViewFactorModel::setup(simulation::Simulation& simulation) {
               "the simulation's elements are the model's");
   view_factors_ =
       compute_view_factors(simulation.mesh(), elements_, simulation.ray_tracer(), settings_, seed_);
-  sunlit_fraction = simulation.state().add<double>("sunlit_fraction", "1", 0.0);
+  sunlit_fraction = simulation.state().add<double>(kSunlitFractionField, 0.0);
+  sky_view_factor = simulation.state().add<double>(kSkyViewFactorField, 0.0);
+  const std::vector<double>& sky = view_factors_->sky.sky_view_factor;
+  std::copy(sky.begin(), sky.end(), simulation.state().values(sky_view_factor).begin());
   specular_sun_per_dni = simulation.state().add<double>("specular_sun_per_dni", "1", 0.0);
   const bool any_specular = std::any_of(specular_reflectance_.begin(), specular_reflectance_.end(),
                                         [](double rho_s) { return rho_s > 0.0; });

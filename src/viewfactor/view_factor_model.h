@@ -11,12 +11,35 @@
 #include <vector>
 
 #include "mesh/element.h"
+#include "simulation/field_descriptor.h"
 #include "simulation/model.h"
 #include "simulation/simulation.h"
 #include "viewfactor/specular_sun.h"
 #include "viewfactor/view_factors.h"
 
 namespace urbanray::viewfactor {
+
+// The fields the model publishes (simulation/field_descriptor.h).
+inline constexpr simulation::FieldDescriptor kSunlitFractionField{
+    .name = "sunlit_fraction",
+    .unit = "",
+    .label = "sunlit fraction",
+    .description = "share of the element's sample points whose shadow ray reaches the sun",
+    .colour_map = ColourMap::viridis,
+    .scope = simulation::FieldScope::element,
+    .timing = simulation::FieldTiming::per_step,
+    .mode = "sunlit",
+    .fraction = true};
+inline constexpr simulation::FieldDescriptor kSkyViewFactorField{
+    .name = "sky_view_factor",
+    .unit = "",
+    .label = "sky view factor",
+    .description = "share of the hemisphere above the element that is open sky",
+    .colour_map = ColourMap::viridis,
+    .scope = simulation::FieldScope::element,
+    .timing = simulation::FieldTiming::per_run,
+    .mode = "sky_view",
+    .fraction = true};
 
 class ViewFactorModel final : public simulation::Model {
  public:
@@ -39,6 +62,8 @@ class ViewFactorModel final : public simulation::Model {
 
   // Share of each element's sample points that see the sun this step (0 at night).
   simulation::Field<double> sunlit_fraction;
+  // Each element's sky view factor (ViewFactors::sky), the same at every step.
+  simulation::Field<double> sky_view_factor;
   // E_spec / DNI: the sun reflected onto each element by mirror-like elements this step.
   simulation::Field<double> specular_sun_per_dni;
 

@@ -26,7 +26,9 @@
 #include "materials/image.h"
 #include "render/camera.h"
 #include "render/colour_map.h"
+#include "render/render_mode.h"
 #include "render/srgb.h"
+#include "simulation/field_descriptor.h"
 
 namespace {
 
@@ -73,13 +75,14 @@ struct View {
 };
 
 // The colour the false-colour mode gives a surface of normal `normal` at pixel (x, y), for
-// t = (value - min) / (max - min): viridis, scaled by the view shading 1 - s + s |cos| of the
-// pixel's central ray (docs/rendering.md).
-materials::Rgb8 field_colour(const View& view, int x, int y, const Vec3& normal, double t) {
+// t = (value - min) / (max - min): the field's colour map (viridis unless given), scaled by
+// the view shading 1 - s + s |cos| of the pixel's central ray (docs/rendering.md).
+materials::Rgb8 field_colour(const View& view, int x, int y, const Vec3& normal, double t,
+                             render::ColourMap map = render::ColourMap::viridis) {
   const rt::Ray ray = render::CameraFrame(view.camera()).ray(x, y, {0.5, 0.5});
   const Vec3 d{ray.direction.x, ray.direction.y, ray.direction.z};
   const double cosine = std::abs(dot(d, normal)) / length(d);
-  const render::LinearRgb colour = render::colour_map_linear(render::ColourMap::viridis, t) *
+  const render::LinearRgb colour = render::colour_map_linear(map, t) *
                                    static_cast<float>(1.0 - kViewShading + kViewShading * cosine);
   return {render::srgb8_from_linear(colour.r), render::srgb8_from_linear(colour.g),
           render::srgb8_from_linear(colour.b)};
@@ -247,23 +250,26 @@ TEST_F(RenderCommand, EachFieldModeShowsTheRunsValuesOfTheElementsAtTheirPixels)
   const View view{{5.0, -14.0, 3.5}, {5.0, 0.0, 3.5}};
   const Vec3 normal{0.0, -1.0, 0.0};
 
-  // Mode -> its per-element values at 13:00 (one element per patch: element id = patch id).
-  std::vector<std::pair<std::string, std::vector<double>>> modes = {
-      {"temperature", values_at(series, kNoon, "surface_temperature_K")},
-      {"shortwave", values_at(series, kNoon, "absorbed_shortwave_W_m2")},
-      {"longwave", values_at(series, kNoon, "incoming_longwave_W_m2")},
-      {"sunlit", values_at(series, kNoon, "sunlit_fraction")},
-  };
+  // Every field mode (render/render_mode.h) -> its per-element values at 13:00 (one element
+  // per patch: element id = patch id): a step field's column of elements.csv, the sky view
+  // factor's of patches.csv.
   std::vector<double> sky_view(patches.rows.size());
   for (std::size_t r = 0; r < patches.rows.size(); ++r) {
     sky_view[std::stoul(patches.text(r, "patch_id"))] = patches.number(r, "sky_view_factor");
   }
-  modes.emplace_back("sky_view", sky_view);
-
-  for (const auto& [mode, values] : modes) {
+  int modes_checked = 0;
+  for (const render::RenderMode render_mode : render::render_modes()) {
+    if (render_mode.is_visual()) continue;
+    const std::string mode(render_mode.name());
+    const std::vector<double> values =
+        render::is_step_field_mode(render_mode)
+            ? values_at(series, kNoon, simulation::column_name(render_mode.field()))
+            : sky_view;
     ASSERT_EQ(values.size(), patches.rows.size()) << mode;
     const auto [low, high] = std::minmax_element(values.begin(), values.end());
-    ASSERT_LT(*low, *high) << mode;
+    // Glass fields (mirrored, transmitted) are zero on the box's brick: no range to check.
+    if (!(*low < *high)) continue;
+    ++modes_checked;
     const fs::path out = dir_ / (mode + ".png");
     const Result result = render(kBox + " " + view.arguments() + " --mode " + mode + " --run " +
                                  plain_run().string() + " --range " + number(*low) + "," +
@@ -275,12 +281,15 @@ TEST_F(RenderCommand, EachFieldModeShowsTheRunsValuesOfTheElementsAtTheirPixels)
       const auto [x, y] = view.pixel_of(patch.centroid);
       if (x < 0 || y < 0 || y >= view.height || x >= view.width / 2) continue;  // the colour bar
       const double t = (values[patch.id] - *low) / (*high - *low);
-      expect_colour_near(image.at(x, y), field_colour(view, x, y, normal, t),
+      expect_colour_near(image.at(x, y),
+                         field_colour(view, x, y, normal, t, render_mode.field().colour_map),
                          mode + ", patch " + std::to_string(patch.id));
       ++checked;
     }
     EXPECT_GE(checked, 6) << mode;
   }
+  // temperature, shortwave, longwave, sensible heat, sky view, sunlit, reflected shortwave.
+  EXPECT_GE(modes_checked, 7);
 }
 
 TEST_F(RenderCommand, FieldsFromTheRunEqualFieldsSimulatedOnTheSpot) {

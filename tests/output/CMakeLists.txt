@@ -8,5 +8,5 @@ urbanray_test(urbanray_output_tests
     sensor_table_test.cpp
     # The mesh tests' scene builders, for a two-building scene.
     ${PROJECT_SOURCE_DIR}/tests/mesh/mesh_test_scenes.cpp
-  DEPS urbanray::output urbanray::mesh pugixml::pugixml)
+  DEPS urbanray::output urbanray::mesh urbanray::pipeline pugixml::pugixml)
 target_include_directories(urbanray_output_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -15,6 +15,15 @@
 namespace urbanray::output {
 namespace {
 
+// Five columns of the kinds a run writes (the run's own come from pipeline/field_registry.h).
+std::vector<ElementSeriesColumn> test_columns() {
+  return {{"surface_temperature", "K"},
+          {"absorbed_shortwave", "W/m2"},
+          {"incoming_longwave", "W/m2"},
+          {"sensible_heat", "W/m2"},
+          {"sunlit_fraction", ""}};
+}
+
 constexpr const char* kStandardHeader =
     "time,element,patch,surface_kind,surface_temperature_K,absorbed_shortwave_W_m2,"
     "incoming_longwave_W_m2,sensible_heat_W_m2,sunlit_fraction\n";
@@ -28,7 +37,7 @@ struct StepFields {
 StepFields standard_fields(double base) {
   StepFields step;
   // Static: the views name these strings.
-  static const std::vector<ElementSeriesColumn> columns = standard_element_series_columns();
+  static const std::vector<ElementSeriesColumn> columns = test_columns();
   step.values.resize(columns.size());
   for (std::size_t c = 0; c < columns.size(); ++c) {
     for (std::size_t e = 0; e < 3; ++e) {
@@ -53,7 +62,7 @@ void expect_input_error(const std::function<void()>& action, const std::string& 
 
 TEST(ElementSeries, StandardHeaderExact) {
   const ElementSeriesWriter writer(testing::two_patch_mesh(), testing::two_patch_elements(),
-                                   standard_element_series_columns());
+                                   test_columns());
   EXPECT_EQ(writer.text(), kStandardHeader);
   EXPECT_EQ(writer.header(), kStandardHeader);
   EXPECT_EQ(writer.step_count(), 0u);
@@ -85,9 +94,9 @@ TEST(ElementSeries, OneRowPerElementAndStepExact) {
 
 TEST(ElementSeries, TakeTextStreamsTheSameFile) {
   ElementSeriesWriter whole(testing::two_patch_mesh(), testing::two_patch_elements(),
-                            standard_element_series_columns());
+                            test_columns());
   ElementSeriesWriter streamed(testing::two_patch_mesh(), testing::two_patch_elements(),
-                               standard_element_series_columns());
+                               test_columns());
   std::string concatenated;
   for (int step = 0; step < 3; ++step) {
     const StepFields fields = standard_fields(100.0 * step);
@@ -103,7 +112,7 @@ TEST(ElementSeries, TakeTextStreamsTheSameFile) {
 
 TEST(ElementSeries, ReadsBackEveryColumn) {
   ElementSeriesWriter writer(testing::two_patch_mesh(), testing::two_patch_elements(),
-                             standard_element_series_columns());
+                             test_columns());
   const StepFields first = standard_fields(0.1);
   const StepFields second = standard_fields(1.0 / 3.0);
   writer.append_step("2003-07-30T00:30:00+01:00", first.views);

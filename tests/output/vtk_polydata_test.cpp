@@ -28,15 +28,6 @@ pugi::xml_document parse(const std::string& xml) {
   return document;
 }
 
-TEST(FieldColumnName, NameAndSafeUnit) {
-  EXPECT_EQ(field_column_name("surface_temperature", "K"), "surface_temperature_K");
-  EXPECT_EQ(field_column_name("absorbed_shortwave", "W/m2"), "absorbed_shortwave_W_m2");
-  EXPECT_EQ(field_column_name("wind", "m s-1"), "wind_m_s_1");
-  EXPECT_EQ(field_column_name("sunlit_fraction", ""), "sunlit_fraction");
-  EXPECT_EQ(field_column_name("sky_view_factor", "1"), "sky_view_factor");
-  EXPECT_EQ(field_column_name("odd name", "K"), "odd_name_K");
-}
-
 TEST(VtkPolyData, HandMadeMeshEveryNumber) {
   const mesh::Mesh mesh = testing::two_patch_mesh();
   const mesh::ElementTable elements = testing::two_patch_elements();

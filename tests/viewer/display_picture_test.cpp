@@ -5,6 +5,7 @@
 
 #include "render/bitmap_font.h"
 #include "render/colour_bar.h"
+#include "test_modes.h"
 #include "viewer/display_picture.h"
 
 namespace urbanray::viewer {
@@ -55,7 +56,7 @@ TEST(DisplayPicture, FieldModesCarryTheColourBar) {
 
 TEST(StatusLine, SaysTheRateModeTimeAndSamples) {
   const StatusLine status{.frames_per_second = 12.46,
-                          .mode = render::RenderMode::temperature,
+                          .mode = testing::mode_named("temperature"),
                           .step_label = "2003-07-30T12:30:00+01:00",
                           .step = 2,
                           .step_count = 24,
@@ -66,7 +67,7 @@ TEST(StatusLine, SaysTheRateModeTimeAndSamples) {
   EXPECT_EQ(status_text(status),
             "12.5 fps  temperature  2003-07-30T12:30:00+01:00 (3/24)  64/256 spp  detail off");
   StatusLine visual = status;
-  visual.mode = render::RenderMode::visual;
+  visual.mode = render::RenderMode::visual();
   visual.frames_per_second = 0.0;
   visual.notice = "no shortwave field to show";
   EXPECT_EQ(status_text(visual),

@@ -2,6 +2,7 @@
 // up to the cap; any change of the camera (size included), mode, step or detail restarts.
 #include <gtest/gtest.h>
 
+#include "test_modes.h"
 #include "viewer/progressive_film.h"
 
 namespace urbanray::viewer {
@@ -43,7 +44,7 @@ TEST(ProgressiveFilm, AnyChangeRestartsTheFilm) {
   changed[1].camera.look_at.z += 1.0;
   changed[2].camera.fov_deg = 45.0;
   changed[3].camera.width = 16;  // the interactive resolution's half size
-  changed[4].view.mode = render::RenderMode::temperature;
+  changed[4].view.mode = testing::mode_named("temperature");
   changed[5].view.step = 3;
   changed[6].view.material_detail = false;
   for (std::size_t i = 0; i < changed.size(); ++i) {

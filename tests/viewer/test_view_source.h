@@ -11,6 +11,7 @@
 #include "materials/material_catalog.h"
 #include "mesh/element.h"
 #include "mesh/mesh.h"
+#include "test_modes.h"
 #include "viewer/view_source.h"
 
 namespace urbanray::viewer::testing {
@@ -37,7 +38,7 @@ class BoxViewSource final : public ViewSource {
     return normalize(Vec3{0.0, 1.0, -0.5});                 // below the horizon
   }
   bool has_field(render::RenderMode mode) const override {
-    return mode == render::RenderMode::temperature || mode == render::RenderMode::sky_view;
+    return mode == testing::mode_named("temperature") || mode == testing::mode_named("sky_view");
   }
   bool has_material_detail() const override { return true; }
   FieldView field(render::RenderMode mode, int /*step*/, bool material_detail) const override {
@@ -45,8 +46,8 @@ class BoxViewSource final : public ViewSource {
     view.element_values = material_detail ? detailed_values_ : per_patch_values_;
     view.elements = material_detail ? &detailed_ : &per_patch_;
     view.label =
-        mode == render::RenderMode::temperature ? "surface temperature" : "sky view factor";
-    view.unit = mode == render::RenderMode::temperature ? "K" : "";
+        mode == testing::mode_named("temperature") ? "surface temperature" : "sky view factor";
+    view.unit = mode == testing::mode_named("temperature") ? "K" : "";
     view.range = {0.0, 10.0};
     return view;
   }

@@ -9,6 +9,7 @@
 #include "render/colour_map.h"
 #include "render/renderer.h"
 #include "render_test_scene.h"
+#include "test_modes.h"
 #include "test_view_source.h"
 #include "viewer/display_picture.h"
 #include "viewer/frame_pass.h"
@@ -136,12 +137,12 @@ TEST(ViewerSession, PanScrollAndResetView) {
 TEST(ViewerSession, WindowsShowTheirOwnValueWithDetailAndThePatchMeanWithout) {
   Fixture f;
   ViewerSession session(f.renderer, f.source, south_wall_camera());
-  EXPECT_EQ(
-      session.choices().modes,
-      (std::vector<render::RenderMode>{render::RenderMode::visual, render::RenderMode::temperature,
-                                       render::RenderMode::sky_view}));
+  EXPECT_EQ(session.choices().modes,
+            (std::vector<render::RenderMode>{render::RenderMode::visual(),
+                                             testing::mode_named("temperature"),
+                                             testing::mode_named("sky_view")}));
   EXPECT_EQ(session.choices().step_count, 3);
-  ASSERT_TRUE(session.on_action(ViewAction::show_temperature, 0.0).changed);
+  ASSERT_TRUE(session.on_action(ViewAction::show_mode_2, 0.0).changed);
   FramePictures frame;
   for (int i = 0; i < 4; ++i) frame = session.render_frame(kWidth, kHeight, 0.0);
   const auto window = render::CameraFrame(south_wall_camera()).project({3.0, 0.0, 4.5});
@@ -174,10 +175,10 @@ TEST(ViewerSession, WindowsShowTheirOwnValueWithDetailAndThePatchMeanWithout) {
 TEST(ViewerSession, ARefusedModeIsExplainedOnScreenNotInTheScreenshot) {
   Fixture f;
   ViewerSession session(f.renderer, f.source, south_wall_camera());
-  const ActionOutcome refused = session.on_action(ViewAction::show_sunlit, 0.0);
+  const ActionOutcome refused = session.on_action(ViewAction::show_mode_7, 0.0);
   EXPECT_FALSE(refused.changed);
   EXPECT_FALSE(refused.notice.empty());
-  EXPECT_EQ(session.view().mode, render::RenderMode::visual);
+  EXPECT_EQ(session.view().mode, render::RenderMode::visual());
   const FramePictures frame = session.render_frame(kWidth, kHeight, 0.0);
   EXPECT_EQ(frame.picture, display_picture(session.film().film(), kWidth, kHeight, std::nullopt));
   EXPECT_NE(frame.displayed.at(1, kHeight - 2),

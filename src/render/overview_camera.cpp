@@ -1,13 +1,12 @@
-#include "apps/urbanray/view_camera.h"
+#include "render/overview_camera.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include "core/angles.h"
 
-namespace urbanray::cli {
+namespace urbanray::render {
 namespace {
 
 constexpr double kOverviewAzimuth_deg = 30.0;
@@ -16,7 +15,7 @@ constexpr double kOverviewFov_deg = 60.0;
 
 }  // namespace
 
-render::Camera overview_camera(const mesh::Mesh& mesh, int width, int height) {
+Camera overview_camera(const mesh::Mesh& mesh, int width, int height) {
   Vec3 low{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
            std::numeric_limits<double>::infinity()};
   Vec3 high = -low;
@@ -38,24 +37,12 @@ render::Camera overview_camera(const mesh::Mesh& mesh, int width, int height) {
                dip = kOverviewDip_deg * kRadiansPerDegree;
   const Vec3 forward{std::sin(azimuth) * std::cos(dip), std::cos(azimuth) * std::cos(dip),
                      -std::sin(dip)};
-  return render::Camera{.eye = centre - forward * distance_m,
-                        .look_at = centre,
-                        .up = {0.0, 0.0, 1.0},
-                        .fov_deg = kOverviewFov_deg,
-                        .width = width,
-                        .height = height};
+  return Camera{.eye = centre - forward * distance_m,
+                .look_at = centre,
+                .up = {0.0, 0.0, 1.0},
+                .fov_deg = kOverviewFov_deg,
+                .width = width,
+                .height = height};
 }
 
-render::Camera view_camera(const scene::Scene& scene, const mesh::Mesh& mesh,
-                           const CameraOptions& options) {
-  if (options.name || options.eye) return camera_from_options(scene, options);
-  if (!scene.cameras.empty()) {
-    CameraOptions first = options;
-    first.name = scene.cameras.front().name;
-    return camera_from_options(scene, first);
-  }
-  const ImageSize size = options.size ? parse_image_size(*options.size) : ImageSize{};
-  return overview_camera(mesh, size.width, size.height);
-}
-
-}  // namespace urbanray::cli
+}  // namespace urbanray::render

@@ -13,7 +13,7 @@
 #include "sky/local_time.h"
 #include "sky/simulation_period.h"
 
-namespace urbanray::cli {
+namespace urbanray::render {
 
 // --time's text: ISO 8601 local time, "2003-07-30T12:00" or with its offset
 // "2003-07-30T12:00+01:00"; without an offset, the scene's utc_offset_h (as <time> reads it).
@@ -42,4 +42,4 @@ std::size_t default_step(std::span<const sky::LocalDateTime> steps,
 // them (sky/forcing.h), for SolarInput's standard refraction conditions (1013.25 mbar, 15 C).
 Vec3 sun_direction_at(const scene::Location& location, const sky::LocalDateTime& time);
 
-}  // namespace urbanray::cli
+}  // namespace urbanray::render

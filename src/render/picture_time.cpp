@@ -1,4 +1,4 @@
-#include "apps/urbanray/render_time.h"
+#include "render/picture_time.h"
 
 #include <cmath>
 #include <string>
@@ -8,7 +8,7 @@
 #include "sky/perez_sky.h"
 #include "sky/solar_position.h"
 
-namespace urbanray::cli {
+namespace urbanray::render {
 
 sky::LocalDateTime parse_time_option(std::string_view text, const scene::Location& location) {
   try {
@@ -77,4 +77,4 @@ Vec3 sun_direction_at(const scene::Location& location, const sky::LocalDateTime&
   return sky::direction_from_angles(sun.apparent_zenith_deg, sun.azimuth_deg);
 }
 
-}  // namespace urbanray::cli
+}  // namespace urbanray::render

@@ -1,8 +1,8 @@
-#include "output/element_field_view.h"
+#include "simulation/field_descriptor.h"
 
 #include "core/check.h"
 
-namespace urbanray::output {
+namespace urbanray::simulation {
 namespace {
 
 bool is_label_character(char c) {
@@ -15,7 +15,7 @@ void append_safe(std::string& label, std::string_view text) {
 
 }  // namespace
 
-std::string field_column_name(std::string_view name, std::string_view unit) {
+std::string column_name(std::string_view name, std::string_view unit) {
   UR_CHECK(!name.empty(), "a field has a name");
   std::string label;
   label.reserve(name.size() + 1 + unit.size());
@@ -27,4 +27,12 @@ std::string field_column_name(std::string_view name, std::string_view unit) {
   return label;
 }
 
-}  // namespace urbanray::output
+std::string column_name(const FieldDescriptor& field) {
+  return column_name(field.name, field.unit);
+}
+
+std::string_view display_unit(const FieldDescriptor& field) {
+  return field.unit.empty() || field.unit == "1" ? std::string_view("-") : field.unit;
+}
+
+}  // namespace urbanray::simulation

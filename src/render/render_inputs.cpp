@@ -1,24 +1,22 @@
-#include "apps/urbanray/render_inputs.h"
+#include "render/render_inputs.h"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
-#include <sstream>
 #include <utility>
 
-#include "apps/urbanray/render_time.h"
 #include "core/check.h"
 #include "core/input_error.h"
-#include "output/element_field_view.h"
 #include "output/element_series.h"
 #include "output/patch_mean.h"
+#include "output/run_summary.h"
+#include "pipeline/field_registry.h"
+#include "render/picture_time.h"
 #include "rt/ray_tracer_factory.h"
 #include "sky/forcing.h"
 #include "viewfactor/view_factor_model.h"
 
-namespace urbanray::cli {
+namespace urbanray::render {
 
 namespace fs = std::filesystem;
 
@@ -33,80 +31,7 @@ struct RenderInputs::OwnGeometry {
 
 namespace {
 
-// The step field modes in the order of RenderInputs::step_values_.
-constexpr std::array<render::RenderMode, 4> kStepFieldModes{
-    render::RenderMode::temperature, render::RenderMode::shortwave, render::RenderMode::longwave,
-    render::RenderMode::sunlit};
-
-std::size_t step_field_index(render::RenderMode mode) {
-  for (std::size_t i = 0; i < kStepFieldModes.size(); ++i) {
-    if (kStepFieldModes[i] == mode) return i;
-  }
-  UR_CHECK(false, "a step field mode");
-  return 0;
-}
-
 std::string in_quotes(const std::string& text) { return "\"" + text + "\""; }
-
-// The run folder's summary.json: what it says about the run that rebuilding it needs.
-struct RunSummary {
-  std::string scene_name;
-  std::size_t patches = 0;
-  std::size_t elements = 0;
-  std::size_t steps = 0;
-  bool material_detail = false;
-  int sample_grid_n = 0;
-  int rays_per_point = 0;
-};
-
-RunSummary read_run_summary(const fs::path& path) {
-  const FileLocation where{path.string(), 0, 0};
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in) throw InputError(where, "cannot read the file; expected a run's summary.json");
-  const nlohmann::json json =
-      nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
-  if (json.is_discarded() || !json.is_object()) {
-    throw InputError(where, "not a JSON object; expected the summary.json `urbanray run` writes");
-  }
-  // Each value by its path, with an error naming the key and what was expected.
-  const auto value = [&](const char* section, const char* key, auto check, const char* expected) {
-    const nlohmann::json* node = &json;
-    if (section != nullptr) {
-      if (!json.contains(section) || !json.at(section).is_object()) {
-        throw InputError(where, std::string(section) +
-                                    ": missing; expected the summary.json `urbanray run` writes");
-      }
-      node = &json.at(section);
-    }
-    const std::string name = section != nullptr ? std::string(section) + "." + key : key;
-    if (!node->contains(key) || !check(node->at(key))) {
-      throw InputError(where, name + ": missing or not " + expected +
-                                  "; expected the summary.json `urbanray run` writes");
-    }
-    return node->at(key);
-  };
-  const auto count = [](const nlohmann::json& v) { return v.is_number_unsigned(); };
-  const auto positive = [](const nlohmann::json& v) {
-    return v.is_number_integer() && v.get<std::int64_t>() > 0;
-  };
-  const auto string = [](const nlohmann::json& v) { return v.is_string(); };
-  const auto boolean = [](const nlohmann::json& v) { return v.is_boolean(); };
-
-  RunSummary summary;
-  summary.scene_name = value(nullptr, "scene", string, "a text").get<std::string>();
-  summary.patches = value("counts", "patches", count, "a count").get<std::size_t>();
-  summary.elements = value("counts", "elements", count, "a count").get<std::size_t>();
-  summary.steps = value("counts", "steps", count, "a count").get<std::size_t>();
-  summary.material_detail =
-      value("counts", "material_detail", boolean, "true or false").get<bool>();
-  summary.sample_grid_n =
-      value("monte_carlo", "sample_grid_n", positive, "a positive integer").get<int>();
-  summary.rays_per_point =
-      value("monte_carlo", "rays_per_point", positive, "a positive integer").get<int>();
-  return summary;
-}
 
 [[noreturn]] void not_this_scene(const fs::path& run_directory, const scene::Scene& scene,
                                  const std::string& why) {
@@ -172,30 +97,30 @@ std::unique_ptr<RenderInputs> RenderInputs::from_run(scene::Scene scene,
                        "finished `urbanray run` (with summary.json and elements.csv)");
     }
   }
-  const RunSummary summary = read_run_summary(run_directory / "summary.json");
+  const output::RunSummary summary = output::read_run_summary(run_directory / "summary.json");
 
   // Step 2: the geometry, with the element table rebuilt as the run built it.
   std::unique_ptr<RenderInputs> inputs =
-      with_own_geometry(std::move(scene), summary.material_detail, backend);
+      with_own_geometry(std::move(scene), summary.counts.material_detail, backend);
   const scene::Scene& the_scene = inputs->scene();
   const mesh::Mesh& mesh = inputs->mesh();
   const mesh::ElementTable& elements = inputs->elements();
-  if (summary.scene_name != the_scene.name) {
+  if (summary.scene != the_scene.name) {
     not_this_scene(run_directory, the_scene,
-                   "it is a run of scene " + in_quotes(summary.scene_name) + ", not of " +
+                   "it is a run of scene " + in_quotes(summary.scene) + ", not of " +
                        in_quotes(the_scene.name));
   }
-  if (summary.patches != mesh.patches.size()) {
+  if (summary.counts.patches != mesh.patches.size()) {
     not_this_scene(run_directory, the_scene,
-                   "it has " + std::to_string(summary.patches) + " patches, the scene's mesh " +
-                       std::to_string(mesh.patches.size()));
+                   "it has " + std::to_string(summary.counts.patches) +
+                       " patches, the scene's mesh " + std::to_string(mesh.patches.size()));
   }
   const std::size_t element_count = elements.elements.size();
-  if (summary.elements != element_count) {
+  if (summary.counts.elements != element_count) {
     not_this_scene(run_directory, the_scene,
-                   "it has " + std::to_string(summary.elements) + " elements, the scene's mesh " +
-                       std::to_string(element_count) + " with material detail " +
-                       (summary.material_detail ? "on" : "off"));
+                   "it has " + std::to_string(summary.counts.elements) +
+                       " elements, the scene's mesh " + std::to_string(element_count) +
+                       " with material detail " + (summary.counts.material_detail ? "on" : "off"));
   }
 
   // Step 3: elements.csv, whose rows must be this table's elements, step by step.
@@ -203,22 +128,25 @@ std::unique_ptr<RenderInputs> RenderInputs::from_run(scene::Scene scene,
   inputs->series_ =
       std::make_unique<output::ElementSeriesTable>(output::read_element_series(series_path));
   const output::ElementSeriesTable& series = *inputs->series_;
-  if (series.row_count() != element_count * summary.steps || summary.steps == 0) {
+  if (series.row_count() != element_count * summary.counts.steps || summary.counts.steps == 0) {
     throw InputError(FileLocation{series_path.string(), 0, 0},
-                     "expected " + std::to_string(summary.steps) + " steps of " +
+                     "expected " + std::to_string(summary.counts.steps) + " steps of " +
                          std::to_string(element_count) + " elements (summary.json), " +
                          "one row each, got " + std::to_string(series.row_count()) + " rows");
   }
-  std::array<std::size_t, kStepFieldModes.size()> columns{};
-  for (std::size_t i = 0; i < kStepFieldModes.size(); ++i) {
-    const std::string_view label = field_description(kStepFieldModes[i]).column;
+  // Every recorded field of the registry has its column (a run of an older urbanray, with
+  // fewer fields, is refused rather than shown without them).
+  inputs->step_fields_ = pipeline::recorded_run_fields();
+  std::vector<std::size_t> columns;
+  for (const simulation::FieldDescriptor* field : inputs->step_fields_) {
+    const std::string label = simulation::column_name(*field);
     const std::optional<std::size_t> column = series.find_column(label);
     if (!column) {
-      throw InputError(FileLocation{series_path.string(), 1, 0},
-                       "no column " + std::string(label) +
-                           "; expected the columns `urbanray run` writes (docs/outputs.md)");
+      throw InputError(
+          FileLocation{series_path.string(), 1, 0},
+          "no column " + label + "; expected the columns `urbanray run` writes (docs/outputs.md)");
     }
-    columns[i] = *column;
+    columns.push_back(*column);
   }
   for (std::size_t row = 0; row < series.row_count(); ++row) {
     const std::size_t e = row % element_count;
@@ -250,7 +178,7 @@ std::unique_ptr<RenderInputs> RenderInputs::from_run(scene::Scene scene,
       forcing_sun.emplace(sky::format_iso(step.time), viewfactor::sun_direction_of(step));
     }
   }
-  for (std::size_t s = 0; s < summary.steps; ++s) {
+  for (std::size_t s = 0; s < summary.counts.steps; ++s) {
     const std::size_t first_row = s * element_count;
     const std::string& iso = series.time[first_row];
     sky::LocalDateTime time;
@@ -264,7 +192,7 @@ std::unique_ptr<RenderInputs> RenderInputs::from_run(scene::Scene scene,
     inputs->steps_.push_back(
         {time, iso,
          sun != forcing_sun.end() ? sun->second : sun_direction_at(the_scene.location, time)});
-    std::array<std::span<const double>, 4> values;
+    std::vector<std::span<const double>> values(columns.size());
     for (std::size_t i = 0; i < columns.size(); ++i) {
       values[i] =
           std::span<const double>(series.values[columns[i]]).subspan(first_row, element_count);
@@ -281,58 +209,47 @@ std::unique_ptr<RenderInputs> RenderInputs::from_run(scene::Scene scene,
   }
 
   // The sky view factor as the run sampled it (on first use).
-  inputs->sky_view_settings_.sample_grid_n = summary.sample_grid_n;
-  inputs->sky_view_settings_.rays_per_point = summary.rays_per_point;
+  if (summary.monte_carlo.sample_grid_n < 1 || summary.monte_carlo.rays_per_point < 1) {
+    throw InputError(FileLocation{(run_directory / "summary.json").string(), 0, 0},
+                     "monte_carlo.sample_grid_n and rays_per_point: expected positive integers; "
+                     "expected the summary.json `urbanray run` writes");
+  }
+  inputs->sky_view_settings_.sample_grid_n = summary.monte_carlo.sample_grid_n;
+  inputs->sky_view_settings_.rays_per_point = summary.monte_carlo.rays_per_point;
   return inputs;
 }
 
-std::unique_ptr<RenderInputs> RenderInputs::simulate(
-    scene::Scene scene, RunOptions options, std::optional<std::size_t> last_period_step,
-    const std::function<void(std::size_t, std::size_t)>& progress) {
+std::unique_ptr<RenderInputs> RenderInputs::simulate(scene::Scene scene,
+                                                     pipeline::RunOptions options,
+                                                     std::optional<std::size_t> last_period_step,
+                                                     const pipeline::ProgressCallback& progress) {
   std::unique_ptr<RenderInputs> inputs(new RenderInputs());
   options.last_period_step = last_period_step;
-  inputs->pipeline_ = std::make_unique<RunPipeline>(std::move(scene), options);
-  RunPipeline& pipeline = *inputs->pipeline_;
-  pipeline.run(progress);
-  inputs->scene_ = &pipeline.scene();
-  inputs->mesh_ = &pipeline.mesh();
-  inputs->elements_ = &pipeline.elements();
-  inputs->tracer_ = &pipeline.tracer();
+  inputs->run_ = pipeline::run_scene(std::move(scene), options, progress);
+  const pipeline::Run& run = *inputs->run_;
+  inputs->scene_ = &run.scene();
+  inputs->mesh_ = &run.mesh();
+  inputs->elements_ = &run.elements();
+  inputs->tracer_ = &run.tracer();
   inputs->render_tracer_ =
-      rt::make_ray_tracer(options.backend, pipeline.mesh(), rt::PrimitiveSet::merged);
-  inputs->material_detail_ = options.material_detail;
-  if (options.material_detail)
-    inputs->patch_elements_ = mesh::one_element_per_patch(pipeline.mesh());
-  inputs->warnings_ = pipeline.warnings();
+      rt::make_ray_tracer(run.options().backend, run.mesh(), rt::PrimitiveSet::merged);
+  inputs->material_detail_ = run.options().material_detail;
+  if (inputs->material_detail_) inputs->patch_elements_ = mesh::one_element_per_patch(run.mesh());
+  inputs->warnings_ = run.warnings();
 
-  // The recorder's columns of the step field modes, by their elements.csv labels.
-  const FieldRecorder& recorder = pipeline.recorder();
-  std::array<std::size_t, kStepFieldModes.size()> columns{};
-  for (std::size_t i = 0; i < kStepFieldModes.size(); ++i) {
-    const std::string_view label = field_description(kStepFieldModes[i]).column;
-    bool found = false;
-    for (std::size_t c = 0; c < recorder.columns().size(); ++c) {
-      const FieldRecorder::Column& column = recorder.columns()[c];
-      if (output::field_column_name(column.name, column.unit) == label) {
-        columns[i] = c;
-        found = true;
-      }
-    }
-    UR_CHECK(found, "the run pipeline records every step field of the render modes");
-  }
-  const std::vector<sky::ForcingStep>& forcing = pipeline.simulation().forcing();
+  // The recorder's columns are the recorded fields, in registry order.
+  const pipeline::FieldRecorder& recorder = run.recorder();
+  inputs->step_fields_ = recorder.columns();
+  const std::vector<sky::ForcingStep>& forcing = run.simulation().forcing();
   for (std::size_t r = 0; r < recorder.recorded_steps(); ++r) {
     const sky::ForcingStep& step = forcing[recorder.step_index(r)];
     inputs->steps_.push_back(
         {step.time, sky::format_iso(step.time), viewfactor::sun_direction_of(step)});
-    std::array<std::span<const double>, 4> values;
-    for (std::size_t i = 0; i < columns.size(); ++i) values[i] = recorder.values(r, columns[i]);
-    inputs->step_values_.push_back(values);
+    std::vector<std::span<const double>> values;
+    for (std::size_t c = 0; c < recorder.columns().size(); ++c)
+      values.push_back(recorder.values(r, c));
+    inputs->step_values_.push_back(std::move(values));
   }
-  // The pipeline's own sky view factors: nothing to compute.
-  std::call_once(inputs->sky_view_once_, [&] {
-    inputs->sky_view_ = pipeline.view_factor_model().view_factors().sky.sky_view_factor;
-  });
   return inputs;
 }
 
@@ -352,18 +269,43 @@ const std::vector<double>& RenderInputs::sky_view() const {
   return sky_view_;
 }
 
-std::span<const double> RenderInputs::element_values(render::RenderMode mode,
-                                                     std::size_t step) const {
-  UR_CHECK(has_field(mode), "the inputs have the mode's field");
-  if (mode == render::RenderMode::sky_view) return sky_view();
-  UR_CHECK_LT(step, step_values_.size(), "a step of the inputs");
-  return step_values_[step][step_field_index(mode)];
+std::optional<std::size_t> RenderInputs::step_field_index(
+    const simulation::FieldDescriptor& field) const {
+  for (std::size_t i = 0; i < step_fields_.size(); ++i) {
+    if (step_fields_[i] == &field) return i;
+  }
+  return std::nullopt;
 }
 
-FieldValues RenderInputs::field(render::RenderMode mode, std::size_t step,
-                                bool material_detail) const {
-  const render::FieldDescription description = field_description(mode);
-  FieldValues field{std::string(description.label), std::string(description.unit), nullptr, {}};
+bool RenderInputs::has_field(RenderMode mode) const {
+  if (mode.is_visual()) return false;
+  const simulation::FieldDescriptor& field = mode.field();
+  if (field.timing == simulation::FieldTiming::per_step) {
+    return has_step_fields() && step_field_index(field).has_value();
+  }
+  // A field fixed for the run: the pipeline's own, or the sky view factor computed here.
+  if (run_) return run_->simulation().state().find(field).has_value();
+  return &field == &viewfactor::kSkyViewFactorField;
+}
+
+std::span<const double> RenderInputs::element_values(RenderMode mode, std::size_t step) const {
+  UR_CHECK(has_field(mode), "the inputs have the mode's field");
+  const simulation::FieldDescriptor& field = mode.field();
+  if (field.timing == simulation::FieldTiming::per_run) {
+    if (run_) return run_->simulation().state().values(*run_->simulation().state().find(field));
+    return sky_view();
+  }
+  UR_CHECK_LT(step, step_values_.size(), "a step of the inputs");
+  return step_values_[step][*step_field_index(field)];
+}
+
+FieldValues RenderInputs::field(RenderMode mode, std::size_t step, bool material_detail) const {
+  const simulation::FieldDescriptor& descriptor = mode.field();
+  FieldValues field{std::string(descriptor.label),
+                    std::string(simulation::display_unit(descriptor)),
+                    descriptor.colour_map,
+                    nullptr,
+                    {}};
   const std::span<const double> values = element_values(mode, step);
   if (material_detail || !material_detail_) {
     field.elements = elements_;
@@ -375,9 +317,9 @@ FieldValues RenderInputs::field(render::RenderMode mode, std::size_t step,
   return field;
 }
 
-render::ValueRange RenderInputs::field_range(render::RenderMode mode, bool material_detail) const {
+ValueRange RenderInputs::field_range(RenderMode mode, bool material_detail) const {
   double low = INFINITY, high = -INFINITY;
-  const std::size_t steps = mode == render::RenderMode::sky_view ? 1 : steps_.size();
+  const std::size_t steps = is_step_field_mode(mode) ? steps_.size() : 1;
   for (std::size_t step = 0; step < steps; ++step) {
     for (const double value : field(mode, step, material_detail).values) {
       if (!std::isfinite(value)) continue;
@@ -390,4 +332,4 @@ render::ValueRange RenderInputs::field_range(render::RenderMode mode, bool mater
   return {low, high};
 }
 
-}  // namespace urbanray::cli
+}  // namespace urbanray::render

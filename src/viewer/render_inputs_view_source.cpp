@@ -1,11 +1,11 @@
-#include "apps/urbanray/viewer_source.h"
+#include "viewer/render_inputs_view_source.h"
 
 #include <algorithm>
 
 #include "core/check.h"
 #include "render/visual_settings.h"
 
-namespace urbanray::cli {
+namespace urbanray::viewer {
 namespace {
 
 // The steps of a source without any: one, labelled so.
@@ -13,7 +13,8 @@ constexpr const char* kNoTimeLabel = "no <time>: sun at the zenith";
 
 }  // namespace
 
-RenderInputsViewSource::RenderInputsViewSource(const RenderInputs& inputs) : inputs_(inputs) {}
+RenderInputsViewSource::RenderInputsViewSource(const render::RenderInputs& inputs)
+    : inputs_(inputs) {}
 
 int RenderInputsViewSource::step_count() const {
   return std::max(1, static_cast<int>(inputs_.steps().size()));
@@ -30,40 +31,39 @@ Vec3 RenderInputsViewSource::sun_direction(int step) const {
 }
 
 bool RenderInputsViewSource::has_field(render::RenderMode mode) const {
-  return render::is_field_mode(mode) && inputs_.has_field(mode);
+  return inputs_.has_field(mode);
 }
 
 render::ValueRange RenderInputsViewSource::range_of(render::RenderMode mode) const {
-  if (mode == render::RenderMode::sky_view || mode == render::RenderMode::sunlit) return {0.0, 1.0};
-  if (const auto known = ranges_.find(mode); known != ranges_.end()) return known->second;
+  if (mode.field().fraction) return {0.0, 1.0};
+  for (const auto& [known, range] : ranges_) {
+    if (known == mode) return range;
+  }
   // The elements' range, with detail on or off: per-patch means lie between their elements'
   // values, so one range covers both and a colour keeps its value when D toggles detail.
   const render::ValueRange range = inputs_.field_range(mode, /*material_detail=*/true);
-  ranges_.emplace(mode, range);
+  ranges_.emplace_back(mode, range);
   return range;
 }
 
-viewer::FieldView RenderInputsViewSource::field(render::RenderMode mode, int step,
-                                                bool material_detail) const {
+FieldView RenderInputsViewSource::field(render::RenderMode mode, int step,
+                                        bool material_detail) const {
   UR_CHECK(inputs_.has_field(mode), "the viewer asks only for fields the inputs have");
-  // sky_view does not change with the step (and a geometry has no steps).
-  const std::size_t index =
-      mode == render::RenderMode::sky_view ? 0 : static_cast<std::size_t>(step);
+  // A field fixed for the run does not change with the step (and a geometry has no steps).
+  const std::size_t index = render::is_step_field_mode(mode) ? static_cast<std::size_t>(step) : 0;
   if (!cached_ || cached_->mode != mode || cached_->step != index ||
       cached_->material_detail != material_detail) {
     cached_.reset();
     cached_ =
         CachedField{mode, index, material_detail, inputs_.field(mode, index, material_detail)};
   }
-  const FieldValues& values = cached_->values;
-  return viewer::FieldView{.element_values = values.values,
-                           .elements = values.elements,
-                           .label = values.label,
-                           .unit = values.unit,
-                           .range = range_of(mode),
-                           .colour_map = mode == render::RenderMode::temperature
-                                             ? render::ColourMap::inferno
-                                             : render::ColourMap::viridis};
+  const render::FieldValues& values = cached_->values;
+  return FieldView{.element_values = values.values,
+                   .elements = values.elements,
+                   .label = values.label,
+                   .unit = values.unit,
+                   .range = range_of(mode),
+                   .colour_map = values.colour_map};
 }
 
-}  // namespace urbanray::cli
+}  // namespace urbanray::viewer

@@ -1,0 +1,102 @@
+#include "output/run_directory.h"
+
+#include <cstddef>
+#include <optional>
+
+#include "core/atomic_file.h"
+#include "output/element_field_view.h"
+#include "output/element_series.h"
+#include "output/element_table.h"
+#include "output/run_summary.h"
+#include "output/sensor_table.h"
+#include "output/viewfactor_tables.h"
+#include "output/vtk_polydata.h"
+#include "pipeline/field_registry.h"
+#include "pipeline/run.h"
+#include "radiation/sensor_model.h"
+#include "sky/local_time.h"
+
+namespace urbanray::output {
+namespace {
+
+std::string step_time_iso(const pipeline::Run& run, std::size_t step) {
+  return sky::format_iso(run.simulation().forcing()[step].time);
+}
+
+// The recorder's columns at recorded step r, as the writers take them.
+std::vector<ElementFieldView> recorded_fields(const pipeline::FieldRecorder& recorder,
+                                              std::size_t r) {
+  std::vector<ElementFieldView> fields;
+  for (std::size_t c = 0; c < recorder.columns().size(); ++c) {
+    fields.push_back(
+        {recorder.columns()[c]->name, recorder.columns()[c]->unit, recorder.values(r, c)});
+  }
+  return fields;
+}
+
+// One row per sensor and recorded step, a value for each of the registry's sensor fields.
+std::string sensors_csv(const pipeline::Run& run) {
+  const radiation::SensorModel& sensors = run.sensor_model();
+  const std::vector<const simulation::FieldDescriptor*> fields =
+      pipeline::run_fields(simulation::FieldScope::sensor);
+  std::vector<std::size_t> field_index;  // into radiation::kSensorFields
+  for (const simulation::FieldDescriptor* field : fields) {
+    field_index.push_back(static_cast<std::size_t>(field - radiation::kSensorFields.data()));
+  }
+  std::vector<SensorRow> rows;
+  rows.reserve(sensors.readings().size());
+  for (const radiation::SensorReading& reading : sensors.readings()) {
+    const radiation::SensorPoint& sensor = sensors.sensors()[reading.sensor];
+    SensorRow row{step_time_iso(run, reading.step), sensor.name, {}};
+    for (const std::size_t f : field_index) {
+      row.values.push_back(radiation::sensor_field_value(reading, sensor.six_directional, f));
+    }
+    rows.push_back(std::move(row));
+  }
+  return sensor_table_csv(fields, rows);
+}
+
+}  // namespace
+
+std::vector<std::string> write_run_directory(const pipeline::Run& run,
+                                             const std::filesystem::path& out) {
+  std::vector<std::string> written;
+  const auto write = [&](const std::string& relative, const std::string& text) {
+    write_file_atomically(out / relative, text);
+    written.push_back(relative);
+  };
+  const mesh::Mesh& mesh = run.mesh();
+  const mesh::ElementTable& elements = run.elements();
+  const pipeline::FieldRecorder& recorder = run.recorder();
+
+  write("patches.csv",
+        viewfactor_patch_table_csv(mesh, elements, run.view_factor_model().view_factors()));
+  write("sensors.csv", sensors_csv(run));
+  write("element_table.csv", element_table_csv(mesh, elements));
+
+  std::vector<ElementSeriesColumn> columns;
+  for (const simulation::FieldDescriptor* column : recorder.columns()) {
+    columns.push_back({std::string(column->name), std::string(column->unit)});
+  }
+  ElementSeriesWriter series(mesh, elements, columns);
+  const VtkPolyDataWriter vtk(mesh, elements);
+  std::vector<PvdEntry> collection;
+  std::filesystem::create_directories(out / "paraview" / "steps");
+  for (std::size_t r = 0; r < recorder.recorded_steps(); ++r) {
+    const std::size_t step = recorder.step_index(r);
+    const std::vector<ElementFieldView> fields = recorded_fields(recorder, r);
+    series.append_step(step_time_iso(run, step), fields);
+    const std::string file = vtk_step_file_name(r);
+    write_file_atomically(out / "paraview" / file, vtk.xml(fields));
+    // Seconds since the period's start: steps are equal, so exactly (step - spin-up) * dt.
+    const std::size_t period_step = step - run.simulation().spin_up_steps();
+    collection.push_back({static_cast<double>(period_step) * run.simulation().step_s(), file});
+  }
+  write("elements.csv", series.text());
+  write("paraview/run.pvd", vtk_pvd_xml(collection));
+  written.push_back("paraview/steps/ (" + std::to_string(collection.size()) + " .vtp files)");
+  write("summary.json", run_summary_json(summarize_run(run)));
+  return written;
+}
+
+}  // namespace urbanray::output
