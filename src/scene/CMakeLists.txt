@@ -1,4 +1,5 @@
-# The scene module: scene files (docs/scene-format.md) and QUIC QU_buildings.inp -> Scene.
+# The scene module: scene sources through one importer seam (scene XML, QUIC QU_buildings.inp)
+# -> a located description -> Scene.
 urbanray_module(scene
   SOURCES
     building_builder.cpp
@@ -10,6 +11,11 @@ urbanray_module(scene
     number_parsing.cpp
     planar_polygon.cpp
     quic_buildings_file.cpp
+    quic_description.cpp
+    input_kind.cpp
+    scene_importer.cpp
+    xml_scene_importer.cpp
+    quic_scene_importer.cpp
     quic_import.cpp
     scene_builder.cpp
     scene_description_reader.cpp

@@ -83,7 +83,7 @@ Building build_building(const BuildingDescription& description) {
     std::vector<Vec2> points;
     for (const auto& point : description.footprint->points) points.push_back(point.value);
     building.footprint_m =
-        normalised_footprint(points, description.footprint->where, "<footprint>");
+        normalised_footprint(points, description.footprint->where, description.footprint->label);
     building.roof_u_axis_deg = 0;
     return building;
   }

@@ -1,8 +1,6 @@
 #include "scene/quic_import.h"
 
 #include <algorithm>
-#include <limits>
-#include <map>
 #include <pugixml.hpp>
 #include <sstream>
 #include <vector>
@@ -12,6 +10,7 @@
 #include "scene/building_builder.h"
 #include "scene/number_parsing.h"
 #include "scene/quic_buildings_file.h"
+#include "scene/quic_description.h"
 
 namespace urbanray::scene {
 namespace {
@@ -39,16 +38,11 @@ std::string import_quic_as_scene_xml(const std::filesystem::path& qu_buildings_i
   const QuicBuildingsFile file = read_quic_buildings(qu_buildings_inp);
   const materials::MaterialCatalog& catalog = materials::MaterialCatalog::builtin();
 
-  // Step 1: validate every building as the scene loader would, ids included.
+  // Step 1: the project as the scene loader reads it, every building validated, ids included.
+  const SceneDescription project = quic_project_description(file, qu_buildings_inp.stem().string());
   std::vector<Building> buildings;
-  std::map<int, FileLocation> by_id;
-  for (const QuicBuilding& quic : file.buildings) {
-    if (const auto [it, inserted] = by_id.emplace(quic.id, quic.where); !inserted) {
-      throw InputError(quic.where, "QUIC building " + std::to_string(quic.id) +
-                                       ": duplicate building number (first defined at " +
-                                       it->second.to_string() + ")");
-    }
-    buildings.push_back(build_quic_building(quic));
+  for (const BuildingDescription& description : project.buildings->buildings) {
+    buildings.push_back(build_building(description));
   }
 
   // Step 2: the document.
@@ -80,27 +74,14 @@ std::string import_quic_as_scene_xml(const std::filesystem::path& qu_buildings_i
   set_number(settings, "patch_size_m", defaults.patch_size_m);
   set_text(settings, "seed", std::to_string(defaults.seed));
 
-  if (!buildings.empty()) {
-    // The ground reaches past the buildings by the tallest top, so that shadows and
-    // reflections near the edge land on it.
-    double x0 = std::numeric_limits<double>::max(), y0 = x0;
-    double x1 = std::numeric_limits<double>::lowest(), y1 = x1;
-    double margin_m = 0;
-    for (const Building& building : buildings) {
-      for (const Vec2& p : building.footprint_m) {
-        x0 = std::min(x0, p.x);
-        y0 = std::min(y0, p.y);
-        x1 = std::max(x1, p.x);
-        y1 = std::max(y1, p.y);
-      }
-      margin_m = std::max(margin_m, building.top_m());
-    }
+  if (project.ground) {
+    // The ground reaches past the buildings by the tallest top (quic_description.h).
     pugi::xml_node ground = scene.append_child("ground");
     set_text(ground, "material", catalog.name(catalog.default_ground()));
-    set_number(ground, "x0_m", x0 - margin_m);
-    set_number(ground, "y0_m", y0 - margin_m);
-    set_number(ground, "x1_m", x1 + margin_m);
-    set_number(ground, "y1_m", y1 + margin_m);
+    set_number(ground, "x0_m", project.ground->x0_m.value);
+    set_number(ground, "y0_m", project.ground->y0_m.value);
+    set_number(ground, "x1_m", project.ground->x1_m.value);
+    set_number(ground, "y1_m", project.ground->y1_m.value);
   }
 
   pugi::xml_node buildings_node = scene.append_child("buildings");

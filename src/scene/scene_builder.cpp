@@ -13,7 +13,6 @@
 #include "scene/material_lookup.h"
 #include "scene/number_parsing.h"
 #include "scene/planar_polygon.h"
-#include "scene/quic_buildings_file.h"
 #include "scene/weather_builder.h"
 
 namespace urbanray::scene {
@@ -157,37 +156,15 @@ Ground build_ground(const GroundDescription& description) {
   return ground;
 }
 
-// The buildings of <buildings>: its <building> children, then those of its QUIC file.
-std::vector<Building> build_buildings(const SceneDescription& scene,
-                                      std::vector<std::string>* warnings) {
+// The buildings of <buildings>: its <building> children, then those of its QUIC file (read
+// into the description by the importer, quic_description.h).
+std::vector<Building> build_buildings(const SceneDescription& scene) {
   std::vector<Building> buildings;
   std::vector<std::string> labels;  // how each building is named in messages
   if (!scene.buildings) return buildings;
   for (const BuildingDescription& description : scene.buildings->buildings) {
     buildings.push_back(build_building(description));
     labels.push_back(description.label);
-  }
-  if (const auto& quic = scene.buildings->quic) {
-    if (quic->value.empty()) {
-      throw InputError(quic->where, quic->label + ": quic must name a QU_buildings.inp file");
-    }
-    const std::filesystem::path resolved =
-        std::filesystem::path(scene.path).parent_path() / quic->value;
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(resolved, error)) {
-      throw InputError(quic->where,
-                       quic->label + ": QUIC buildings file not found: " + resolved.string());
-    }
-    const QuicBuildingsFile file = read_quic_buildings(resolved);
-    for (const QuicBuilding& building : file.buildings) {
-      buildings.push_back(build_quic_building(building));
-      labels.push_back("QUIC building " + std::to_string(building.id));
-    }
-    if (file.canopies_skipped > 0 && warnings) {
-      warnings->push_back(file.path + ": skipped " + std::to_string(file.canopies_skipped) +
-                          " canopy building(s) (Building Type 2, vegetation): urbanray models "
-                          "solid buildings only");
-    }
   }
   // Ids are unique across the scene, QUIC buildings included.
   std::map<int, std::size_t> by_id;
@@ -215,7 +192,8 @@ std::vector<Surface> build_surfaces(const std::vector<SurfaceDescription>& descr
                                        materials::MaterialCatalog::builtin().default_surface());
     std::vector<Vec3> points;
     for (const auto& point : description.polygon.points) points.push_back(point.value);
-    surface.polygon_m = validated_surface_polygon(points, description.polygon.where, "<polygon>");
+    surface.polygon_m =
+        validated_surface_polygon(points, description.polygon.where, description.polygon.label);
     surfaces.push_back(std::move(surface));
   }
   return surfaces;
@@ -335,7 +313,7 @@ Scene build_scene(const SceneDescription& description, std::vector<std::string>*
     scene.weather = build_weather(*description.weather, description.path);
   }
   if (description.ground) scene.ground = build_ground(*description.ground);
-  scene.buildings = build_buildings(description, warnings);
+  scene.buildings = build_buildings(description);
   if (uses_building_types(description)) {
     assign_building_types(
         description, building_types ? *building_types : materials::BuildingTypeRegistry::standard(),

@@ -52,6 +52,7 @@ struct GroundDescription {
 template <typename Point>
 struct PointListDescription {
   FileLocation where;
+  std::string label;  // how messages name the list: `<footprint>`, `QUIC building 7`
   std::vector<Located<Point>> points;
 };
 
@@ -70,7 +71,9 @@ struct BuildingDescription {
 
 struct BuildingsDescription {
   FileLocation where;
-  std::optional<Located<std::string>> quic;  // path of a QU_buildings.inp, relative to the scene
+  // The path of a QU_buildings.inp, relative to the scene, as written. Its buildings are read
+  // into `buildings` (after the file's own) by the scene XML importer (quic_description.h).
+  std::optional<Located<std::string>> quic;
   std::vector<BuildingDescription> buildings;
 };
 

@@ -173,6 +173,7 @@ BuildingDescription read_building(const XmlFile& source, pugi::xml_node node) {
   if (footprint) {
     XmlElementReader footprint_reader(source, *footprint);
     building.footprint = read_point_list<Vec2, 2>(source, footprint_reader);
+    building.footprint->label = "<footprint>";
   }
   return building;
 }
@@ -266,6 +267,7 @@ SurfaceDescription read_surface(const XmlFile& source, pugi::xml_node node) {
   reader.finish();
   XmlElementReader polygon_reader(source, polygon);
   surface.polygon = read_point_list<Vec3, 3>(source, polygon_reader);
+  surface.polygon.label = "<polygon>";
   return surface;
 }
 

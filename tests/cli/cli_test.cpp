@@ -149,6 +149,30 @@ TEST_F(Cli, ImportQuicWritesALoadableScene) {
   EXPECT_GT(nlohmann::json::parse(info.output).at("buildings").get<int>(), 0);
 }
 
+TEST_F(Cli, AFileNoImporterReadsExitsWithTwoSayingWhatItLooksLike) {
+  const auto model = dir_ / "city.json";
+  std::ofstream(model) << "{\"CityObjects\": {}, \"type\": \"CityJSON\", \"version\": \"2.0\"}\n";
+  const auto out = dir_ / "results";
+  const auto result = run_urbanray("run " + model.string() + " --out " + out.string());
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.output.find(model.string() + ":1:1: not a scene urbanray can read: the file "
+                                                "looks like a CityJSON city model"),
+            std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("urbanray scene XML"), std::string::npos) << result.output;
+  EXPECT_NE(result.output.find("QUIC project"), std::string::npos) << result.output;
+  EXPECT_EQ(result.output.find("malformed XML"), std::string::npos) << result.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, AQuicProjectGivenAloneIsAScene) {
+  const auto info = run_urbanray("info --json " URBANRAY_TEST_DATA_DIR "/scene/QU_buildings.inp");
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_EQ(
+      nlohmann::json::parse(info.output.substr(info.output.find('{'))).at("buildings").get<int>(),
+      4);
+}
+
 TEST_F(Cli, BundledExampleRuns) {
   const auto result = run_urbanray("info --json " URBANRAY_EXAMPLES_DIR "/two-buildings/scene.xml");
   ASSERT_EQ(result.exit_code, 0) << result.output;

@@ -11,4 +11,5 @@ urbanray_test(urbanray_scene_tests
     scene_physics_test.cpp scene_camera_test.cpp
     scene_test_support.cpp
     scene_weather_test.cpp
+    scene_importer_test.cpp
   DEPS urbanray::scene)
