@@ -1,81 +1,16 @@
 // `urbanray sun --lat DEG --lon DEG --time ISO [...] [--json]`: where the sun is, seen from a
 // site at a local time (NREL SPA, sky/solar_position.h), and that day's sunrise, transit and
 // sunset.
-#include <cmath>
-#include <cstdio>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
 #include "apps/urbanray/command.h"
-#include "sky/local_time.h"
+#include "output/sun_report.h"
 #include "sky/solar_position.h"
 
 namespace urbanray::cli {
-namespace {
-
-// The local date-time `hours` after local midnight of `day`, to the whole second.
-std::string local_iso(const sky::LocalDateTime& day, double hours) {
-  return sky::format_iso(sky::local_midnight_plus(day, std::round(hours * 3600.0)));
-}
-
-std::string fixed(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return text;
-}
-
-void print_sun(const sky::SolarInput& input, bool json) {
-  const sky::SolarPosition position = sky::solar_position(input);
-  const sky::SunTimes times = sky::sun_times(input);
-  const Vec3 direction = sky::sun_direction(position.azimuth_deg, position.apparent_elevation_deg);
-  const std::optional<std::string> sunrise =
-      times.sunrise_h ? std::optional(local_iso(input.time, *times.sunrise_h)) : std::nullopt;
-  const std::optional<std::string> sunset =
-      times.sunset_h ? std::optional(local_iso(input.time, *times.sunset_h)) : std::nullopt;
-  const std::string transit = local_iso(input.time, times.transit_h);
-
-  if (json) {
-    nlohmann::ordered_json out;
-    out["zenith_deg"] = position.zenith_deg;
-    out["apparent_zenith_deg"] = position.apparent_zenith_deg;
-    out["azimuth_deg"] = position.azimuth_deg;
-    out["elevation_deg"] = position.apparent_elevation_deg;
-    out["incidence_deg"] = position.incidence_deg;
-    out["equation_of_time_min"] = position.equation_of_time_min;
-    out["sunrise"] = sunrise ? nlohmann::ordered_json(*sunrise) : nlohmann::ordered_json(nullptr);
-    out["transit"] = transit;
-    out["sunset"] = sunset ? nlohmann::ordered_json(*sunset) : nlohmann::ordered_json(nullptr);
-    out["sun_direction"] = {direction.x, direction.y, direction.z};
-    std::cout << out.dump(2) << "\n";
-    return;
-  }
-  const char* no_event = times.kind == sky::DayKind::polar_day
-                             ? "none (polar day: the sun stays above the horizon)"
-                             : "none (polar night: the sun stays below the horizon)";
-  std::cout << "time                  " << sky::format_iso(input.time) << "\n"
-            << "delta_t_s             " << fixed(position.delta_t_s, 2)
-            << (input.delta_t_s ? "" : " (Espenak & Meeus 2006)") << "\n"
-            << "zenith_deg            " << fixed(position.zenith_deg, 6)
-            << " (topocentric, without refraction)\n"
-            << "apparent_zenith_deg   " << fixed(position.apparent_zenith_deg, 6)
-            << " (with refraction)\n"
-            << "azimuth_deg           " << fixed(position.azimuth_deg, 6)
-            << " (clockwise from north)\n"
-            << "elevation_deg         " << fixed(position.apparent_elevation_deg, 6)
-            << " (with refraction)\n"
-            << "incidence_deg         " << fixed(position.incidence_deg, 6) << "\n"
-            << "equation_of_time_min  " << fixed(position.equation_of_time_min, 6) << "\n"
-            << "sunrise               " << sunrise.value_or(no_event) << "\n"
-            << "transit               " << transit << "\n"
-            << "sunset                " << sunset.value_or(no_event) << "\n"
-            << "sun_direction         " << fixed(direction.x, 6) << " " << fixed(direction.y, 6)
-            << " " << fixed(direction.z, 6) << " (x east, y north, z up)\n";
-}
-
-}  // namespace
 
 void add_sun_command(CLI::App& app, CommandAction& action) {
   struct Options {
@@ -139,7 +74,8 @@ void add_sun_command(CLI::App& app, CommandAction& action) {
       input.delta_t_s = options->delta_t_s;
       input.slope_deg = options->slope_deg;
       input.azimuth_rotation_deg = options->azimuth_rotation_deg;
-      print_sun(input, options->json);
+      std::cout << (options->json ? output::sun_report_json(input)
+                                  : output::sun_report_text(input));
     };
   });
 }

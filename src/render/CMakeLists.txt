@@ -20,6 +20,7 @@ urbanray_module(render
     render_mode.cpp
     picture_time.cpp
     render_inputs.cpp
+    picture.cpp
   PUBLIC_DEPS urbanray::core urbanray::materials urbanray::scene urbanray::sky urbanray::mesh
               urbanray::rt urbanray::simulation urbanray::viewfactor urbanray::pipeline
               urbanray::output
