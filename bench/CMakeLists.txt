@@ -48,3 +48,12 @@ target_link_libraries(urbanray_bench_render PRIVATE urbanray::render urbanray::r
                       urbanray::materials urbanray::scene urbanray::sky urbanray_test_support
                       benchmark::benchmark TBB::tbb)
 urbanray_target_settings(urbanray_bench_render)
+
+# urbanray_bench_run: a run through the library call of `urbanray run` (pipeline/run.h), whole
+# on the bundled canyon and one step of every model on random box cities.
+add_executable(urbanray_bench_run run_bench.cpp)
+target_link_libraries(urbanray_bench_run PRIVATE urbanray::pipeline urbanray::scene urbanray::sky
+                      urbanray_test_support benchmark::benchmark)
+target_compile_definitions(urbanray_bench_run PRIVATE
+  URBANRAY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+urbanray_target_settings(urbanray_bench_run)
