@@ -122,7 +122,7 @@ struct PhysicsCity {
   std::unique_ptr<radiation::ShortwaveSolver> shortwave;
   std::unique_ptr<radiation::LongwaveSolver> longwave;
 
-  // The per-element fields a run's pipeline holds (run_pipeline.cpp), and the energy model.
+  // The per-element fields a run's pipeline holds (pipeline/run.cpp), and the energy model.
   std::unique_ptr<simulation::Simulation> simulation;
   simulation::Field<double> surface_temperature, sunlit, direct, diffuse, reflected, absorbed,
       shortwave_outgoing, longwave_incoming, longwave_outgoing;

@@ -122,7 +122,7 @@ void add_view_command(CLI::App& app, CommandAction& action) {
       std::cout
           << "urbanray view: " << inputs->scene().name << ", " << source.step_count() << " step"
           << (source.step_count() == 1 ? "" : "s") << "; left drag orbits, right drag pans, scroll "
-          << "zooms; M or 1-9 mode, Left/Right time, D detail, S screenshot, R reset, Esc quits"
+          << "zooms; M, 1-9 or 0 mode, Left/Right time, D detail, S screenshot, R reset, Esc quits"
           << std::endl;
       viewer::run_viewer_window(session, window);
     };

@@ -58,54 +58,23 @@ inline constexpr bool kComparesAsInteger =
     !std::is_same_v<T, wchar_t> && !std::is_same_v<T, char8_t> && !std::is_same_v<T, char16_t> &&
     !std::is_same_v<T, char32_t>;
 
-template <typename A, typename B>
-constexpr bool check_equal(const A& a, const B& b) {
-  if constexpr (kComparesAsInteger<A> && kComparesAsInteger<B>) {
-    return std::cmp_equal(a, b);
-  } else {
-    return a == b;
+// check_equal, check_not_equal, check_less, ...: the comparison, by value for integers.
+#define UR_DEFINE_CHECK_COMPARISON_(name, integer_comparison, operation) \
+  template <typename A, typename B>                                      \
+  constexpr bool name(const A& a, const B& b) {                          \
+    if constexpr (kComparesAsInteger<A> && kComparesAsInteger<B>) {      \
+      return std::integer_comparison(a, b);                              \
+    } else {                                                             \
+      return a operation b;                                              \
+    }                                                                    \
   }
-}
-template <typename A, typename B>
-constexpr bool check_not_equal(const A& a, const B& b) {
-  if constexpr (kComparesAsInteger<A> && kComparesAsInteger<B>) {
-    return std::cmp_not_equal(a, b);
-  } else {
-    return a != b;
-  }
-}
-template <typename A, typename B>
-constexpr bool check_less(const A& a, const B& b) {
-  if constexpr (kComparesAsInteger<A> && kComparesAsInteger<B>) {
-    return std::cmp_less(a, b);
-  } else {
-    return a < b;
-  }
-}
-template <typename A, typename B>
-constexpr bool check_less_equal(const A& a, const B& b) {
-  if constexpr (kComparesAsInteger<A> && kComparesAsInteger<B>) {
-    return std::cmp_less_equal(a, b);
-  } else {
-    return a <= b;
-  }
-}
-template <typename A, typename B>
-constexpr bool check_greater(const A& a, const B& b) {
-  if constexpr (kComparesAsInteger<A> && kComparesAsInteger<B>) {
-    return std::cmp_greater(a, b);
-  } else {
-    return a > b;
-  }
-}
-template <typename A, typename B>
-constexpr bool check_greater_equal(const A& a, const B& b) {
-  if constexpr (kComparesAsInteger<A> && kComparesAsInteger<B>) {
-    return std::cmp_greater_equal(a, b);
-  } else {
-    return a >= b;
-  }
-}
+UR_DEFINE_CHECK_COMPARISON_(check_equal, cmp_equal, ==)
+UR_DEFINE_CHECK_COMPARISON_(check_not_equal, cmp_not_equal, !=)
+UR_DEFINE_CHECK_COMPARISON_(check_less, cmp_less, <)
+UR_DEFINE_CHECK_COMPARISON_(check_less_equal, cmp_less_equal, <=)
+UR_DEFINE_CHECK_COMPARISON_(check_greater, cmp_greater, >)
+UR_DEFINE_CHECK_COMPARISON_(check_greater_equal, cmp_greater_equal, >=)
+#undef UR_DEFINE_CHECK_COMPARISON_
 
 // "file:line: invariant violated: a < b (message): a = 3, b = 2", then abort.
 template <typename A, typename B>

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <charconv>
+#include <cstdio>
 
 #include "core/check.h"
 
@@ -13,6 +14,12 @@ std::string format_number(double value) {
   const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
   UR_CHECK_EQ(result.ec, std::errc(), "a double fits 32 characters");
   return std::string(buffer.data(), result.ptr);
+}
+
+std::string format_significant(double value, int digits) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.*g", digits, value);
+  return text;
 }
 
 }  // namespace urbanray

@@ -1,36 +1,19 @@
 #include "core/xml_file.h"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include "core/input_error.h"
+#include "core/text_file.h"
 
 namespace urbanray {
 namespace {
-
-std::string read_whole_file(const std::filesystem::path& path, std::string_view what) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw InputError(FileLocation{path.string()},
-                     "cannot read the " + std::string(what) + ": it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(FileLocation{path.string()},
-                     "cannot read the " + std::string(what) + ": no such file or no permission");
-  }
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  return contents.str();
-}
 
 bool is_xml_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
 }  // namespace
 
 XmlFile::XmlFile(const std::filesystem::path& path, std::string_view what)
-    : path_(path.string()), text_(read_whole_file(path, what)) {
+    : path_(path.string()), text_(read_text_file(path, what)) {
   parse();
 }
 

@@ -30,27 +30,13 @@
 namespace urbanray::energy {
 
 // The fields the model publishes (simulation/field_descriptor.h).
-inline constexpr simulation::FieldDescriptor kSurfaceTemperatureField{
-    .name = "surface_temperature",
-    .unit = "K",
-    .label = "surface temperature",
-    .description = "temperature of the element's outer surface",
-    .colour_map = ColourMap::inferno,
-    .scope = simulation::FieldScope::element,
-    .timing = simulation::FieldTiming::per_step,
-    .mode = "temperature",
-    .fraction = false};
-inline constexpr simulation::FieldDescriptor kSensibleHeatField{
-    .name = "sensible_heat",
-    .unit = "W/m2",
-    .label = "sensible heat flux",
-    .description =
-        "heat the surface gives to the air by convection (positive away from the surface)",
-    .colour_map = ColourMap::viridis,
-    .scope = simulation::FieldScope::element,
-    .timing = simulation::FieldTiming::per_step,
-    .mode = "sensible_heat",
-    .fraction = false};
+inline constexpr simulation::FieldDescriptor kSurfaceTemperatureField = simulation::in_colour_map(
+    simulation::element_field("surface_temperature", "K", "surface temperature", "temperature",
+                              "temperature of the element's outer surface"),
+    ColourMap::inferno);
+inline constexpr simulation::FieldDescriptor kSensibleHeatField = simulation::element_field(
+    "sensible_heat", "W/m2", "sensible heat flux", "sensible_heat",
+    "heat the surface gives to the air by convection (positive away from the surface)");
 
 struct EnergyBalanceSettings {
   double indoor_temperature_K = kDefaultPhysics.indoor_temperature_C + kZeroCelsius_K;

@@ -1,11 +1,10 @@
 #include "output/element_series.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "core/check.h"
 #include "core/input_error.h"
+#include "core/text_file.h"
 #include "core/number_format.h"
 #include "core/number_parsing.h"
 #include "simulation/field_descriptor.h"
@@ -115,16 +114,7 @@ std::optional<std::size_t> ElementSeriesTable::find_column(std::string_view labe
 }
 
 ElementSeriesTable read_element_series(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    throw InputError(FileLocation{path.string(), 0, 0}, "cannot open the element series file");
-  }
-  std::ostringstream contents;
-  contents << file.rdbuf();
-  if (file.bad()) {
-    throw InputError(FileLocation{path.string(), 0, 0}, "cannot read the element series file");
-  }
-  return parse_element_series(contents.str(), path.string());
+  return parse_element_series(read_text_file(path, "element series file"), path.string());
 }
 
 ElementSeriesTable parse_element_series(std::string_view text, const std::string& path) {

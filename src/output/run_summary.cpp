@@ -1,13 +1,12 @@
 #include "output/run_summary.h"
 
 #include <algorithm>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <type_traits>
 
 #include "core/check.h"
 #include "core/input_error.h"
+#include "core/text_file.h"
 #include "core/physical_constants.h"
 #include "core/version.h"
 #include "materials/building_type_registry.h"
@@ -341,14 +340,7 @@ RunSummary parse_run_summary(std::string_view text, const std::string& path) {
 }
 
 RunSummary read_run_summary(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (!in) {
-    throw InputError(FileLocation{path.string(), 0, 0},
-                     "cannot read the file; expected a run's summary.json");
-  }
-  return parse_run_summary(text.str(), path.string());
+  return parse_run_summary(read_text_file(path, "run's summary.json"), path.string());
 }
 
 }  // namespace urbanray::output

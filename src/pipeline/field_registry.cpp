@@ -16,7 +16,7 @@ using simulation::FieldDescriptor;
 
 // The order of elements.csv's columns since the first release: the energy balance's terms,
 // then what explains them.
-constexpr std::array<const FieldDescriptor*, 9 + radiation::kSensorFields.size()> kRunFields = {
+constexpr auto kRunFields = std::to_array<const FieldDescriptor*>({
     &energy::kSurfaceTemperatureField,
     &radiation::kAbsorbedShortwaveField,
     &radiation::kIncomingLongwaveField,
@@ -41,7 +41,7 @@ constexpr std::array<const FieldDescriptor*, 9 + radiation::kSensorFields.size()
     &radiation::kSensorFields[11],
     &radiation::kSensorFields[12],
     &radiation::kSensorFields[13],
-};
+});
 
 }  // namespace
 

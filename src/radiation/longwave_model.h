@@ -17,16 +17,9 @@
 namespace urbanray::radiation {
 
 // The field the model publishes (simulation/field_descriptor.h).
-inline constexpr simulation::FieldDescriptor kIncomingLongwaveField{
-    .name = "incoming_longwave",
-    .unit = "W/m2",
-    .label = "incoming longwave",
-    .description = "longwave arriving from the sky and from other surfaces",
-    .colour_map = ColourMap::viridis,
-    .scope = simulation::FieldScope::element,
-    .timing = simulation::FieldTiming::per_step,
-    .mode = "longwave",
-    .fraction = false};
+inline constexpr simulation::FieldDescriptor kIncomingLongwaveField =
+    simulation::element_field("incoming_longwave", "W/m2", "incoming longwave", "longwave",
+                              "longwave arriving from the sky and from other surfaces");
 
 struct LongwaveSettings {
   ExchangeSettings exchange;

@@ -59,149 +59,48 @@ struct SensorReading {
 // sensors.csv's columns: K (shortwave) and L (longwave) received from above (down), below
 // (up), north, east, south and west by a six-directional sensor, then the irradiance on a
 // plane sensor's plane. A sensor has the first twelve or the last two.
-inline constexpr std::array<simulation::FieldDescriptor, 14> kSensorFields{{
-    simulation::FieldDescriptor{
-        .name = "Kdown",
-        .unit = "W/m2",
-        .label = "shortwave from above",
-        .description =
-            "shortwave received from above by the upward-facing plane of a six-directional sensor",
-        .colour_map = ColourMap::viridis,
-        .scope = simulation::FieldScope::sensor,
-        .timing = simulation::FieldTiming::per_step,
-        .mode = "",
-        .fraction = false},
-    simulation::FieldDescriptor{.name = "Kup",
-                                .unit = "W/m2",
-                                .label = "shortwave from below",
-                                .description = "shortwave received from below by the "
-                                               "downward-facing plane of a six-directional sensor",
-                                .colour_map = ColourMap::viridis,
-                                .scope = simulation::FieldScope::sensor,
-                                .timing = simulation::FieldTiming::per_step,
-                                .mode = "",
-                                .fraction = false},
-    simulation::FieldDescriptor{
-        .name = "Kn",
-        .unit = "W/m2",
-        .label = "shortwave from the north",
-        .description = "shortwave received by the plane facing north of a six-directional sensor",
-        .colour_map = ColourMap::viridis,
-        .scope = simulation::FieldScope::sensor,
-        .timing = simulation::FieldTiming::per_step,
-        .mode = "",
-        .fraction = false},
-    simulation::FieldDescriptor{
-        .name = "Ke",
-        .unit = "W/m2",
-        .label = "shortwave from the east",
-        .description = "shortwave received by the plane facing east of a six-directional sensor",
-        .colour_map = ColourMap::viridis,
-        .scope = simulation::FieldScope::sensor,
-        .timing = simulation::FieldTiming::per_step,
-        .mode = "",
-        .fraction = false},
-    simulation::FieldDescriptor{
-        .name = "Ks",
-        .unit = "W/m2",
-        .label = "shortwave from the south",
-        .description = "shortwave received by the plane facing south of a six-directional sensor",
-        .colour_map = ColourMap::viridis,
-        .scope = simulation::FieldScope::sensor,
-        .timing = simulation::FieldTiming::per_step,
-        .mode = "",
-        .fraction = false},
-    simulation::FieldDescriptor{
-        .name = "Kw",
-        .unit = "W/m2",
-        .label = "shortwave from the west",
-        .description = "shortwave received by the plane facing west of a six-directional sensor",
-        .colour_map = ColourMap::viridis,
-        .scope = simulation::FieldScope::sensor,
-        .timing = simulation::FieldTiming::per_step,
-        .mode = "",
-        .fraction = false},
-    simulation::FieldDescriptor{
-        .name = "Ldown",
-        .unit = "W/m2",
-        .label = "longwave from above",
-        .description =
-            "longwave received from above by the upward-facing plane of a six-directional sensor",
-        .colour_map = ColourMap::viridis,
-        .scope = simulation::FieldScope::sensor,
-        .timing = simulation::FieldTiming::per_step,
-        .mode = "",
-        .fraction = false},
-    simulation::FieldDescriptor{
-        .name = "Lup",
-        .unit = "W/m2",
-        .label = "longwave from below",
-        .description =
-            "longwave received from below by the downward-facing plane of a six-directional sensor",
-        .colour_map = ColourMap::viridis,
-        .scope = simulation::FieldScope::sensor,
-        .timing = simulation::FieldTiming::per_step,
-        .mode = "",
-        .fraction = false},
-    simulation::FieldDescriptor{
-        .name = "Ln",
-        .unit = "W/m2",
-        .label = "longwave from the north",
-        .description = "longwave received by the plane facing north of a six-directional sensor",
-        .colour_map = ColourMap::viridis,
-        .scope = simulation::FieldScope::sensor,
-        .timing = simulation::FieldTiming::per_step,
-        .mode = "",
-        .fraction = false},
-    simulation::FieldDescriptor{
-        .name = "Le",
-        .unit = "W/m2",
-        .label = "longwave from the east",
-        .description = "longwave received by the plane facing east of a six-directional sensor",
-        .colour_map = ColourMap::viridis,
-        .scope = simulation::FieldScope::sensor,
-        .timing = simulation::FieldTiming::per_step,
-        .mode = "",
-        .fraction = false},
-    simulation::FieldDescriptor{
-        .name = "Ls",
-        .unit = "W/m2",
-        .label = "longwave from the south",
-        .description = "longwave received by the plane facing south of a six-directional sensor",
-        .colour_map = ColourMap::viridis,
-        .scope = simulation::FieldScope::sensor,
-        .timing = simulation::FieldTiming::per_step,
-        .mode = "",
-        .fraction = false},
-    simulation::FieldDescriptor{
-        .name = "Lw",
-        .unit = "W/m2",
-        .label = "longwave from the west",
-        .description = "longwave received by the plane facing west of a six-directional sensor",
-        .colour_map = ColourMap::viridis,
-        .scope = simulation::FieldScope::sensor,
-        .timing = simulation::FieldTiming::per_step,
-        .mode = "",
-        .fraction = false},
-    simulation::FieldDescriptor{.name = "shortwave",
-                                .unit = "W/m2",
-                                .label = "shortwave on the plane",
-                                .description = "shortwave received by a plane sensor",
-                                .colour_map = ColourMap::viridis,
-                                .scope = simulation::FieldScope::sensor,
-                                .timing = simulation::FieldTiming::per_step,
-                                .mode = "",
-                                .fraction = false},
-    simulation::FieldDescriptor{.name = "longwave",
-                                .unit = "W/m2",
-                                .label = "longwave on the plane",
-                                .description = "longwave received by a plane sensor",
-                                .colour_map = ColourMap::viridis,
-                                .scope = simulation::FieldScope::sensor,
-                                .timing = simulation::FieldTiming::per_step,
-                                .mode = "",
-                                .fraction = false},
-}};
+inline constexpr std::array<simulation::FieldDescriptor, 14> kSensorFields{
+    simulation::sensor_field(
+        "Kdown", "W/m2", "shortwave from above",
+        "shortwave received from above by the upward-facing plane of a six-directional sensor"),
+    simulation::sensor_field(
+        "Kup", "W/m2", "shortwave from below",
+        "shortwave received from below by the downward-facing plane of a six-directional sensor"),
+    simulation::sensor_field(
+        "Kn", "W/m2", "shortwave from the north",
+        "shortwave received by the plane facing north of a six-directional sensor"),
+    simulation::sensor_field(
+        "Ke", "W/m2", "shortwave from the east",
+        "shortwave received by the plane facing east of a six-directional sensor"),
+    simulation::sensor_field(
+        "Ks", "W/m2", "shortwave from the south",
+        "shortwave received by the plane facing south of a six-directional sensor"),
+    simulation::sensor_field(
+        "Kw", "W/m2", "shortwave from the west",
+        "shortwave received by the plane facing west of a six-directional sensor"),
+    simulation::sensor_field(
+        "Ldown", "W/m2", "longwave from above",
+        "longwave received from above by the upward-facing plane of a six-directional sensor"),
+    simulation::sensor_field(
+        "Lup", "W/m2", "longwave from below",
+        "longwave received from below by the downward-facing plane of a six-directional sensor"),
+    simulation::sensor_field(
+        "Ln", "W/m2", "longwave from the north",
+        "longwave received by the plane facing north of a six-directional sensor"),
+    simulation::sensor_field(
+        "Le", "W/m2", "longwave from the east",
+        "longwave received by the plane facing east of a six-directional sensor"),
+    simulation::sensor_field(
+        "Ls", "W/m2", "longwave from the south",
+        "longwave received by the plane facing south of a six-directional sensor"),
+    simulation::sensor_field(
+        "Lw", "W/m2", "longwave from the west",
+        "longwave received by the plane facing west of a six-directional sensor"),
+    simulation::sensor_field("shortwave", "W/m2", "shortwave on the plane",
+                             "shortwave received by a plane sensor"),
+    simulation::sensor_field("longwave", "W/m2", "longwave on the plane",
+                             "longwave received by a plane sensor"),
+};
 
 // The value of kSensorFields[field] in a reading of a sensor of that kind; nothing for the
 // fields a sensor of its kind does not have.

@@ -19,48 +19,21 @@
 namespace urbanray::radiation {
 
 // The fields the model publishes (simulation/field_descriptor.h), W/m2 of element area.
-inline constexpr simulation::FieldDescriptor kAbsorbedShortwaveField{
-    .name = "absorbed_shortwave",
-    .unit = "W/m2",
-    .label = "absorbed shortwave",
-    .description =
-        "shortwave absorbed by the element: direct, diffuse sky and reflected, less what it "
-        "reflects and transmits",
-    .colour_map = ColourMap::viridis,
-    .scope = simulation::FieldScope::element,
-    .timing = simulation::FieldTiming::per_step,
-    .mode = "shortwave",
-    .fraction = false};
-inline constexpr simulation::FieldDescriptor kReflectedShortwaveField{
-    .name = "reflected_shortwave",
-    .unit = "W/m2",
-    .label = "reflected shortwave",
-    .description = "shortwave arriving from other surfaces by diffuse reflection (radiosity)",
-    .colour_map = ColourMap::viridis,
-    .scope = simulation::FieldScope::element,
-    .timing = simulation::FieldTiming::per_step,
-    .mode = "reflected_shortwave",
-    .fraction = false};
-inline constexpr simulation::FieldDescriptor kMirroredShortwaveField{
-    .name = "mirrored_shortwave",
-    .unit = "W/m2",
-    .label = "mirrored shortwave",
-    .description = "direct sun arriving by mirror reflection off glass",
-    .colour_map = ColourMap::viridis,
-    .scope = simulation::FieldScope::element,
-    .timing = simulation::FieldTiming::per_step,
-    .mode = "mirrored_shortwave",
-    .fraction = false};
-inline constexpr simulation::FieldDescriptor kTransmittedShortwaveField{
-    .name = "transmitted_shortwave",
-    .unit = "W/m2",
-    .label = "transmitted shortwave",
-    .description = "shortwave transmitted through glazing into the building",
-    .colour_map = ColourMap::viridis,
-    .scope = simulation::FieldScope::element,
-    .timing = simulation::FieldTiming::per_step,
-    .mode = "transmitted_shortwave",
-    .fraction = false};
+inline constexpr simulation::FieldDescriptor kAbsorbedShortwaveField =
+    simulation::element_field("absorbed_shortwave", "W/m2", "absorbed shortwave", "shortwave",
+                              "shortwave absorbed by the element: direct, diffuse sky and "
+                              "reflected, less what it reflects and transmits");
+inline constexpr simulation::FieldDescriptor kReflectedShortwaveField = simulation::element_field(
+    "reflected_shortwave", "W/m2", "reflected shortwave", "reflected_shortwave",
+    "shortwave arriving from other surfaces: their diffuse reflection and the sun "
+    "mirrored onto the element by glass");
+inline constexpr simulation::FieldDescriptor kMirroredShortwaveField = simulation::element_field(
+    "mirrored_shortwave", "W/m2", "mirrored shortwave", "mirrored_shortwave",
+    "the direct beam the element sends on as a mirror (its specular share; 0 for "
+    "diffuse materials)");
+inline constexpr simulation::FieldDescriptor kTransmittedShortwaveField = simulation::element_field(
+    "transmitted_shortwave", "W/m2", "transmitted shortwave", "transmitted_shortwave",
+    "shortwave transmitted through glazing into the building");
 
 struct ShortwaveSettings {
   DiffuseSky sky = kDefaultPhysics.sky;

@@ -7,6 +7,7 @@
 
 #include "core/angles.h"
 #include "core/input_error.h"
+#include "core/number_format.h"
 #include "pipeline/run_options.h"
 #include "render/picture_time.h"
 #include "render/render_inputs.h"
@@ -16,12 +17,8 @@
 namespace urbanray::render {
 namespace {
 
-// "%.6g": short enough for a message, and enough digits to tell values apart.
-std::string short_number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
+// Six digits: short enough for a message, and enough to tell values apart.
+std::string short_number(double value) { return format_significant(value, 6); }
 
 }  // namespace
 

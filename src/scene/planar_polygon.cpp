@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "core/input_error.h"
+#include "core/number_format.h"
 #include "scene/footprint.h"
 #include "scene/number_parsing.h"
 
@@ -12,11 +13,7 @@ namespace urbanray::scene {
 namespace {
 
 // "0.204", "1.73e-06": distances in messages, to three significant digits.
-std::string three_digits(double value) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", value);
-  return buffer;
-}
+std::string three_digits(double value) { return format_significant(value, 3); }
 
 }  // namespace
 

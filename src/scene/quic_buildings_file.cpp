@@ -1,11 +1,10 @@
 #include "scene/quic_buildings_file.h"
 
-#include <fstream>
 #include <limits>
 #include <optional>
-#include <sstream>
 
 #include "core/input_error.h"
+#include "core/text_file.h"
 #include "scene/footprint.h"
 #include "scene/number_parsing.h"
 
@@ -353,11 +352,7 @@ QuicBuildingsFile parse_quic_buildings(const std::string& path, std::string_view
 }
 
 QuicBuildingsFile read_quic_buildings(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(FileLocation{path.string()}, "cannot read the QUIC buildings file");
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  return parse_quic_buildings(path.string(), contents.str());
+  return parse_quic_buildings(path.string(), read_text_file(path, "QUIC buildings file"));
 }
 
 Vec2 quic_box_corner(const QuicBuilding& building) {

@@ -1,28 +1,15 @@
 #include "scene/scene_importer.h"
 
 #include <array>
-#include <fstream>
-#include <sstream>
 
 #include "core/input_error.h"
+#include "core/text_file.h"
 #include "scene/input_kind.h"
 
 namespace urbanray::scene {
 
 SceneInput read_scene_input(const std::filesystem::path& path, std::string_view what) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw InputError(FileLocation{path.string()},
-                     "cannot read the " + std::string(what) + ": it is a directory");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(FileLocation{path.string()},
-                     "cannot read the " + std::string(what) + ": no such file or no permission");
-  }
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  return SceneInput{path.string(), contents.str()};
+  return SceneInput{path.string(), read_text_file(path, what)};
 }
 
 std::span<const SceneImporter* const> scene_importers() {

@@ -44,6 +44,42 @@ struct FieldDescriptor {
   bool fraction = false;  // a ratio in [0, 1]: pictures keep that range
 };
 
+// The common kinds, for descriptors that read as a line each:
+//   element_field(...)        per element, a new value every step, viridis, not a ratio
+//   sensor_field(...)         per sensor, every step, no render mode
+// and what makes one differ: in_colour_map, as_fraction, fixed_for_run.
+constexpr FieldDescriptor element_field(std::string_view name, std::string_view unit,
+                                        std::string_view label, std::string_view mode,
+                                        std::string_view description) {
+  return FieldDescriptor{name,
+                         unit,
+                         label,
+                         description,
+                         ColourMap::viridis,
+                         FieldScope::element,
+                         FieldTiming::per_step,
+                         mode,
+                         false};
+}
+constexpr FieldDescriptor sensor_field(std::string_view name, std::string_view unit,
+                                       std::string_view label, std::string_view description) {
+  return FieldDescriptor{
+      name, unit, label, description, ColourMap::viridis, FieldScope::sensor, FieldTiming::per_step,
+      "",   false};
+}
+constexpr FieldDescriptor in_colour_map(FieldDescriptor field, ColourMap map) {
+  field.colour_map = map;
+  return field;
+}
+constexpr FieldDescriptor as_fraction(FieldDescriptor field) {
+  field.fraction = true;
+  return field;
+}
+constexpr FieldDescriptor fixed_for_run(FieldDescriptor field) {
+  field.timing = FieldTiming::per_run;
+  return field;
+}
+
 // The output column or VTK array of a field: name + "_" + unit, every character outside
 // [A-Za-z0-9_] turned into '_' ("absorbed_shortwave_W_m2", "surface_temperature_K"); a
 // dimensionless field (unit "" or "1") by its name alone ("sunlit_fraction").

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "core/input_error.h"
+#include "core/text_file.h"
 #include "core/number_format.h"
 #include "core/number_parsing.h"
 #include "sky/local_time.h"
@@ -258,7 +259,7 @@ class EpwParser {
 }  // namespace
 
 WeatherSeries read_epw(const std::filesystem::path& path) {
-  const std::string text = detail::read_text_file(path, "EPW weather file");
+  const std::string text = read_text_file(path, "EPW weather file");
   return EpwParser(path).parse(text);
 }
 

@@ -27,6 +27,7 @@
 #include <string>
 
 #include "core/input_error.h"
+#include "core/text_file.h"
 #include "core/number_format.h"
 #include "core/number_parsing.h"
 #include "sky/local_time.h"
@@ -180,7 +181,7 @@ class UmepParser {
 }  // namespace
 
 WeatherSeries read_umep_met(const std::filesystem::path& path, double utc_offset_h) {
-  const std::string text = detail::read_text_file(path, "UMEP met file");
+  const std::string text = read_text_file(path, "UMEP met file");
   return UmepParser(path, utc_offset_h).parse(text);
 }
 

@@ -2,27 +2,11 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <iterator>
-#include <system_error>
 
 #include "core/input_error.h"
 #include "core/number_parsing.h"
 
 namespace urbanray::sky::detail {
-std::string read_text_file(const std::filesystem::path& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(FileLocation{path.string(), 0, 0},
-                     "cannot read the " + what + ": no such file or no permission");
-  }
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) {
-    throw InputError(FileLocation{path.string(), 0, 0}, "cannot read the " + what + ": read error");
-  }
-  return text;
-}
-
 std::vector<TextLine> split_lines(std::string_view text) {
   if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
   std::vector<TextLine> lines;

@@ -13,9 +13,6 @@
 
 namespace urbanray::sky::detail {
 
-// The file's bytes; an InputError naming the path when it cannot be read. `what` names the
-// kind of file in the message ("EPW weather file").
-std::string read_text_file(const std::filesystem::path& path, const std::string& what);
 
 struct TextLine {
   std::string_view text;  // without the line end (LF or CRLF)

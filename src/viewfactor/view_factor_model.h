@@ -20,26 +20,14 @@
 namespace urbanray::viewfactor {
 
 // The fields the model publishes (simulation/field_descriptor.h).
-inline constexpr simulation::FieldDescriptor kSunlitFractionField{
-    .name = "sunlit_fraction",
-    .unit = "",
-    .label = "sunlit fraction",
-    .description = "share of the element's sample points whose shadow ray reaches the sun",
-    .colour_map = ColourMap::viridis,
-    .scope = simulation::FieldScope::element,
-    .timing = simulation::FieldTiming::per_step,
-    .mode = "sunlit",
-    .fraction = true};
-inline constexpr simulation::FieldDescriptor kSkyViewFactorField{
-    .name = "sky_view_factor",
-    .unit = "",
-    .label = "sky view factor",
-    .description = "share of the hemisphere above the element that is open sky",
-    .colour_map = ColourMap::viridis,
-    .scope = simulation::FieldScope::element,
-    .timing = simulation::FieldTiming::per_run,
-    .mode = "sky_view",
-    .fraction = true};
+inline constexpr simulation::FieldDescriptor kSunlitFractionField =
+    simulation::as_fraction(simulation::element_field(
+        "sunlit_fraction", "", "sunlit fraction", "sunlit",
+        "share of the element's sample points whose shadow ray reaches the sun"));
+inline constexpr simulation::FieldDescriptor kSkyViewFactorField =
+    simulation::fixed_for_run(simulation::as_fraction(
+        simulation::element_field("sky_view_factor", "", "sky view factor", "sky_view",
+                                  "share of the hemisphere above the element that is open sky")));
 
 class ViewFactorModel final : public simulation::Model {
  public:
