@@ -7,6 +7,8 @@ packages=(
   build-essential cmake ninja-build pkg-config
   # scripts/check-module-dependencies.py (a CTest test) and the other Python scripts
   python3
+  # scripts/check-format.sh (a CTest test): the sources as .clang-format writes them
+  clang-format
   libembree-dev libtbb-dev libpugixml-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   libpng-dev

@@ -28,6 +28,15 @@ add_test(NAME ModuleDependencies.EveryIncludeIsLinkedAndInOrder
          COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check-module-dependencies.py
                  --root ${PROJECT_SOURCE_DIR})
 
+# Every source follows .clang-format (scripts/check-format.sh); clang-format comes with
+# scripts/install-dependencies.sh.
+find_program(URBANRAY_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(URBANRAY_CLANG_FORMAT)
+  add_test(NAME Style.EverySourceFollowsClangFormat
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${URBANRAY_CLANG_FORMAT}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endif()
+
 foreach(module IN ITEMS support core materials sky scene mesh rt simulation viewfactor radiation energy pipeline output render viewer cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})

@@ -18,7 +18,8 @@ std::optional<DiffuseSky> diffuse_sky_from_string(std::string_view name) {
 }
 
 std::optional<BelowHorizonMiss> below_horizon_miss_from_string(std::string_view name) {
-  for (const BelowHorizonMiss miss : {BelowHorizonMiss::ground_beyond_domain, BelowHorizonMiss::sky}) {
+  for (const BelowHorizonMiss miss :
+       {BelowHorizonMiss::ground_beyond_domain, BelowHorizonMiss::sky}) {
     if (to_string(miss) == name) return miss;
   }
   return std::nullopt;

@@ -12,7 +12,8 @@ std::string read_text_file(const std::filesystem::path& path, std::string_view w
   const FileLocation where{path.string()};
   const std::string cannot = "cannot read the " + std::string(what) + ": ";
   std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw InputError(where, cannot + "it is a directory");
+  if (std::filesystem::is_directory(path, error))
+    throw InputError(where, cannot + "it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(where, cannot + "no such file or no permission");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

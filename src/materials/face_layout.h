@@ -1,6 +1,7 @@
-// Face layouts: what a face is made of at each point of its (u, v) coordinates (docs/architecture.md,
-// "Layout"). The one source of truth for materials finer than the patch: the physics (sample
-// points, ray hits, element area fractions) and the renderer both call FaceLayout::at.
+// Face layouts: what a face is made of at each point of its (u, v) coordinates
+// (docs/architecture.md, "Layout"). The one source of truth for materials finer than the patch: the
+// physics (sample points, ray hits, element area fractions) and the renderer both call
+// FaceLayout::at.
 //
 // Windows follow the thesis (section 3.2.1, "Performing Calculations") on the face's own
 // coordinates, never per patch: windows per floor n = floor(window_fraction W / (window

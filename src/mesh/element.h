@@ -1,6 +1,6 @@
-// Elements: the unit every physical field lives on (docs/architecture.md: patch x material). A patch is
-// split into one or more elements; with material detail off (the thesis' default) each patch
-// is exactly one element of the face's base material. With material detail on (the thesis'
+// Elements: the unit every physical field lives on (docs/architecture.md: patch x material). A
+// patch is split into one or more elements; with material detail off (the thesis' default) each
+// patch is exactly one element of the face's base material. With material detail on (the thesis'
 // -atex), a patch splits into one element per material its face layout (materials/
 // face_layout.h: windows, window maps) puts on it, with area fractions sampled from the
 // layout; element_at is the one place that maps a point of a patch to its element.

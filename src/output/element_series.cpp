@@ -4,9 +4,9 @@
 
 #include "core/check.h"
 #include "core/input_error.h"
-#include "core/text_file.h"
 #include "core/number_format.h"
 #include "core/number_parsing.h"
+#include "core/text_file.h"
 #include "simulation/field_descriptor.h"
 
 namespace urbanray::output {

@@ -6,8 +6,8 @@
 
 #include "core/check.h"
 #include "core/input_error.h"
-#include "core/text_file.h"
 #include "core/physical_constants.h"
+#include "core/text_file.h"
 #include "core/version.h"
 #include "materials/building_type_registry.h"
 #include "pipeline/run.h"

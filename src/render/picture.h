@@ -24,14 +24,14 @@
 namespace urbanray::render {
 
 struct PictureRequest {
-  RenderMode mode;                          // visual unless set
-  std::optional<sky::LocalDateTime> time;   // default: the first step at or after solar noon
-  std::filesystem::path run_directory;      // a finished run's folder; empty: none
-  std::optional<bool> material_detail;      // default: the run's, or the scene's setting
-  std::string backend;                      // a built ray-tracing backend
-  std::optional<ValueRange> range;          // a field mode's colours; default: automatic
-  bool range_over_period = false;           // the range of every step instead
-  std::optional<ColourMap> colour_map;      // default: the field's own
+  RenderMode mode;                         // visual unless set
+  std::optional<sky::LocalDateTime> time;  // default: the first step at or after solar noon
+  std::filesystem::path run_directory;     // a finished run's folder; empty: none
+  std::optional<bool> material_detail;     // default: the run's, or the scene's setting
+  std::string backend;                     // a built ray-tracing backend
+  std::optional<ValueRange> range;         // a field mode's colours; default: automatic
+  bool range_over_period = false;          // the range of every step instead
+  std::optional<ColourMap> colour_map;     // default: the field's own
   int samples_per_pixel = 4;
   std::uint64_t seed = 1;
   // Told, when the picture needs a simulation, what is simulated and how far it got.

@@ -7,9 +7,9 @@
 #include <string_view>
 
 #include "core/input_error.h"
-#include "core/text_file.h"
 #include "core/number_format.h"
 #include "core/number_parsing.h"
+#include "core/text_file.h"
 #include "sky/local_time.h"
 #include "sky/weather_text.h"
 

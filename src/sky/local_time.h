@@ -1,6 +1,6 @@
-// Local civil date-times with an explicit UTC offset (docs/architecture.md: times are local standard time
-// with their offset), read from and written as ISO 8601, and converted to the Julian day in UT
-// that the solar position algorithm starts from.
+// Local civil date-times with an explicit UTC offset (docs/architecture.md: times are local
+// standard time with their offset), read from and written as ISO 8601, and converted to the Julian
+// day in UT that the solar position algorithm starts from.
 #pragma once
 
 #include <optional>

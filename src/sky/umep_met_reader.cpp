@@ -2,10 +2,10 @@
 //
 // Kdir is direct NORMAL irradiance. SOLWEIG (Lindberg, Holmer & Thorsson 2008, Int. J.
 // Biometeorol. 52:697-713) takes its direct shortwave I on a surface normal to the beam and
-// puts I sin(solar altitude) on the ground. The Gustav Adolfs torg files (README "Test data") agree: on 2006-07-26
-// (day 207) row it=12 holds Kdn 766.1, Kdiff 131.7, Kdir 808.7 W/m2; Kdiff + Kdir = 940 W/m2
-// would exceed the global value, while Kdn = Kdiff + Kdir sin(h) holds for h = 51.7 deg, the
-// sun's altitude at 12:30 local standard time there (51.9 deg at 57.7 N, 12.0 E). The same
+// puts I sin(solar altitude) on the ground. The Gustav Adolfs torg files (README "Test data")
+// agree: on 2006-07-26 (day 207) row it=12 holds Kdn 766.1, Kdiff 131.7, Kdir 808.7 W/m2; Kdiff +
+// Kdir = 940 W/m2 would exceed the global value, while Kdn = Kdiff + Kdir sin(h) holds for h = 51.7
+// deg, the sun's altitude at 12:30 local standard time there (51.9 deg at 57.7 N, 12.0 E). The same
 // closure holds on every sunny row of the three files.
 //
 // Row hour `it` labels the hour that begins then. The same closure, row by row, gives the
@@ -27,9 +27,9 @@
 #include <string>
 
 #include "core/input_error.h"
-#include "core/text_file.h"
 #include "core/number_format.h"
 #include "core/number_parsing.h"
+#include "core/text_file.h"
 #include "sky/local_time.h"
 #include "sky/weather_text.h"
 

@@ -2,9 +2,9 @@
 // lookups a simulation needs: the record for a local standard date-time, and values for steps
 // shorter than an hour.
 //
-// Time convention (EnergyPlus, and docs/architecture.md): times are local standard time (no daylight
-// saving) of the site's utc_offset_h. A record's `hour` h (1-24) covers the interval
-// (h-1, h]: hour 1 is 00:00-01:00, hour 24 is 23:00-24:00.
+// Time convention (EnergyPlus, and docs/architecture.md): times are local standard time (no
+// daylight saving) of the site's utc_offset_h. A record's `hour` h (1-24) covers the interval (h-1,
+// h]: hour 1 is 00:00-01:00, hour 24 is 23:00-24:00.
 //
 // What a value means over its hour, and so how it is used for a step shorter than an hour:
 // - Radiation (global, direct normal, diffuse, sky longwave) and sky cover are totals or

@@ -13,7 +13,6 @@
 
 namespace urbanray::sky::detail {
 
-
 struct TextLine {
   std::string_view text;  // without the line end (LF or CRLF)
   int number = 0;         // 1-based

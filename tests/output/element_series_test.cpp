@@ -178,8 +178,10 @@ TEST(ElementSeries, ReaderErrorsNameFileLineColumn) {
   expect_input_error(
       [&] { parse_element_series(header + "T,0,0,wall,1\nT,1,0,roof,nan\n", "e.csv"); },
       "e.csv:3:12: x_K: expected a finite number, got \"nan\"");
-  expect_input_error([] { read_element_series("/nonexistent/urbanray/elements.csv"); },
-                     "/nonexistent/urbanray/elements.csv: cannot open the element series file");
+  expect_input_error(
+      [] { read_element_series("/nonexistent/urbanray/elements.csv"); },
+      "/nonexistent/urbanray/elements.csv: cannot read the element series file: no such "
+      "file or no permission");
 }
 
 TEST(ElementSeriesDeathTest, FieldsOutOfOrderAreABug) {

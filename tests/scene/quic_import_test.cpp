@@ -97,8 +97,9 @@ TEST(QuicImport, BadFilesReportTheirLocation) {
   EXPECT_TRUE(throws_input_error([&] { import_quic_as_scene_xml(inp); }, inp.string(), 1, 7,
                                  "unsupported QUIC version '4.0'; supported: 5.92, 6.01, 6.1"));
   const std::string missing = (dir.path() / "none.inp").string();
-  EXPECT_TRUE(throws_input_error([&] { import_quic_as_scene_xml(missing); }, missing, 0, 0,
-                                 "cannot read the QUIC buildings file"));
+  EXPECT_TRUE(
+      throws_input_error([&] { import_quic_as_scene_xml(missing); }, missing, 0, 0,
+                         "cannot read the QUIC buildings file: no such file or no permission"));
 }
 
 TEST(QuicImport, DuplicateBuildingNumbersAreAnError) {

@@ -51,12 +51,12 @@ inline std::string missing_third_party_data_message(const std::filesystem::path&
 
 // Declares `variable` (a std::filesystem::path) as the data file `relative`; skips the test
 // when it is missing, or fails it under URBANRAY_REQUIRE_DATA=1. Use in a test body.
-#define UR_REQUIRE_THIRD_PARTY_DATA(variable, relative)                                        \
+#define UR_REQUIRE_THIRD_PARTY_DATA(variable, relative)                                          \
   const std::filesystem::path variable = ::urbanray::test_data::third_party_data_path(relative); \
-  if (!std::filesystem::is_regular_file(variable)) {                                           \
+  if (!std::filesystem::is_regular_file(variable)) {                                             \
     if (::urbanray::test_data::third_party_data_required()) {                                    \
       FAIL() << ::urbanray::test_data::missing_third_party_data_message(variable);               \
-    }                                                                                          \
+    }                                                                                            \
     GTEST_SKIP() << ::urbanray::test_data::missing_third_party_data_message(variable);           \
-  }                                                                                            \
+  }                                                                                              \
   static_assert(true, "a semicolon after the macro")
