@@ -58,12 +58,12 @@ void add_run_command(CLI::App& app, CommandAction& action) {
                    "Cosine-weighted rays per sensor plane" + default_text(defaults.sensor_rays))
       ->check(CLI::Range(1, 1 << 24));
   command->add_option("--sky", options->sky, "Diffuse sky radiance: perez (default) or isotropic")
-      ->check(CLI::IsMember({"perez", "isotropic"}));
+      ->check(CLI::IsMember(diffuse_sky_names()));
   command
       ->add_option("--below-horizon", options->below_horizon,
                    "What rays that leave the domain below the horizon see: ground (default, "
                    "the open ground beyond the domain) or sky")
-      ->check(CLI::IsMember({"ground", "sky"}));
+      ->check(CLI::IsMember(below_horizon_miss_names()));
   command
       ->add_option("--spin-up-days", options->spin_up_days,
                    "Repeats of the first day before the period, so results do not depend "

@@ -11,18 +11,29 @@ std::string_view to_string(BelowHorizonMiss miss) {
 }
 
 std::optional<DiffuseSky> diffuse_sky_from_string(std::string_view name) {
-  for (const DiffuseSky sky : {DiffuseSky::perez, DiffuseSky::isotropic}) {
+  for (const DiffuseSky sky : kDiffuseSkies) {
     if (to_string(sky) == name) return sky;
   }
   return std::nullopt;
 }
 
 std::optional<BelowHorizonMiss> below_horizon_miss_from_string(std::string_view name) {
-  for (const BelowHorizonMiss miss :
-       {BelowHorizonMiss::ground_beyond_domain, BelowHorizonMiss::sky}) {
+  for (const BelowHorizonMiss miss : kBelowHorizonMisses) {
     if (to_string(miss) == name) return miss;
   }
   return std::nullopt;
+}
+
+std::vector<std::string> diffuse_sky_names() {
+  std::vector<std::string> names;
+  for (const DiffuseSky sky : kDiffuseSkies) names.emplace_back(to_string(sky));
+  return names;
+}
+
+std::vector<std::string> below_horizon_miss_names() {
+  std::vector<std::string> names;
+  for (const BelowHorizonMiss miss : kBelowHorizonMisses) names.emplace_back(to_string(miss));
+  return names;
 }
 
 }  // namespace urbanray

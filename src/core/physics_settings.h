@@ -4,9 +4,12 @@
 // kDefaultPhysics. docs/physics.md describes the models they choose between.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace urbanray {
 
@@ -23,11 +26,19 @@ enum class BelowHorizonMiss : std::uint8_t {
   sky,                   // sky view (not binned: the Tregenza sky is above z = 0)
 };
 
+// Every choice, in the order messages list them.
+inline constexpr std::array<DiffuseSky, 2> kDiffuseSkies{DiffuseSky::perez, DiffuseSky::isotropic};
+inline constexpr std::array<BelowHorizonMiss, 2> kBelowHorizonMisses{
+    BelowHorizonMiss::ground_beyond_domain, BelowHorizonMiss::sky};
+
 // "perez", "isotropic"; "ground", "sky": the words of <physics> and of the command line.
 std::string_view to_string(DiffuseSky sky);
 std::string_view to_string(BelowHorizonMiss miss);
 std::optional<DiffuseSky> diffuse_sky_from_string(std::string_view name);
 std::optional<BelowHorizonMiss> below_horizon_miss_from_string(std::string_view name);
+// The words, in kDiffuseSkies' and kBelowHorizonMisses' order (for the command line's checks).
+std::vector<std::string> diffuse_sky_names();
+std::vector<std::string> below_horizon_miss_names();
 
 struct PhysicsSettings {
   int sample_grid_n = 4;    // N x N stratified sample points per patch

@@ -4,6 +4,6 @@ urbanray_module(energy
   SOURCES
     tridiagonal.cpp conduction_solver.cpp convection.cpp
     surface_energy_balance.cpp energy_balance_model.cpp
-  PUBLIC_DEPS urbanray::core urbanray::materials urbanray::mesh urbanray::simulation
+  PUBLIC_DEPS urbanray::core urbanray::materials urbanray::sky urbanray::mesh urbanray::simulation
   PRIVATE_DEPS TBB::tbb
 )

@@ -39,6 +39,13 @@ void EnergyBalanceModel::setup(simulation::Simulation& simulation) {
   residual = state.add<double>("energy_residual", "W/m2");
 }
 
+double mean_air_temperature_K(std::span<const sky::ForcingStep> forcing) {
+  UR_CHECK(!forcing.empty(), "a mean over steps");
+  double sum_C = 0.0;
+  for (const sky::ForcingStep& step : forcing) sum_C += step.air_temperature_C;
+  return sum_C / static_cast<double>(forcing.size()) + kZeroCelsius_K;
+}
+
 void EnergyBalanceModel::initialise(simulation::Simulation& simulation) {
   const std::vector<sky::ForcingStep>& forcing = simulation.forcing();
   UR_CHECK(!forcing.empty(), "a simulation has steps");
@@ -46,9 +53,7 @@ void EnergyBalanceModel::initialise(simulation::Simulation& simulation) {
   if (settings_.deep_soil_temperature_K) {
     deep_soil_temperature_K_ = *settings_.deep_soil_temperature_K;
   } else {
-    double sum_C = 0.0;
-    for (const sky::ForcingStep& step : forcing) sum_C += step.air_temperature_C;
-    deep_soil_temperature_K_ = sum_C / static_cast<double>(forcing.size()) + 273.15;
+    deep_soil_temperature_K_ = mean_air_temperature_K(forcing);
   }
 
   const mesh::Mesh& mesh = simulation.mesh();

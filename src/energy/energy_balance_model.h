@@ -16,6 +16,7 @@
 
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "core/physical_constants.h"
@@ -26,6 +27,7 @@
 #include "simulation/field_descriptor.h"
 #include "simulation/model.h"
 #include "simulation/simulation.h"
+#include "sky/forcing.h"
 
 namespace urbanray::energy {
 
@@ -46,6 +48,11 @@ struct EnergyBalanceSettings {
   double tolerance_W_m2 = 1e-3;  // Newton on each element's balance
   GridOptions grid;
 };
+
+// The mean air temperature of the steps, K: the default deep-soil temperature (the annual
+// mean would be better; a period of days is what the forcing has). A run stopped early takes
+// it of the whole forcing from here, so that it equals the full run's.
+double mean_air_temperature_K(std::span<const sky::ForcingStep> forcing);
 
 class EnergyBalanceModel final : public simulation::Model {
  public:

@@ -6,6 +6,7 @@
 #include "core/check.h"
 #include "core/input_error.h"
 #include "core/physical_constants.h"
+#include "energy/energy_balance_model.h"
 
 namespace urbanray::pipeline {
 
@@ -57,13 +58,10 @@ RunForcing run_forcing(const scene::Scene& scene, const RunOptions& options,
   if (options.last_period_step) {
     UR_CHECK_LT(*options.last_period_step, period.size(), "the last step is a step of the period");
     // The default deep-soil temperature is the mean air temperature of the whole forcing
-    // (EnergyBalanceModel::initialise): fix it before cutting the forcing short, summed in
-    // the same order so that the truncated run is bit-identical to the full one so far.
+    // (EnergyBalanceModel::initialise): fix it before cutting the forcing short, so that the
+    // truncated run is bit-identical to the full one so far.
     if (!forcing.deep_soil_temperature_K) {
-      double sum_C = 0.0;
-      for (const sky::ForcingStep& step : forcing.steps) sum_C += step.air_temperature_C;
-      forcing.deep_soil_temperature_K =
-          sum_C / static_cast<double>(forcing.steps.size()) + kZeroCelsius_K;
+      forcing.deep_soil_temperature_K = energy::mean_air_temperature_K(forcing.steps);
     }
     forcing.steps.resize(forcing.spin_up_steps + *options.last_period_step + 1);
   }
