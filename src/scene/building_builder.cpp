@@ -108,26 +108,4 @@ Building build_building(const BuildingDescription& description) {
   return building;
 }
 
-Building build_quic_building(const QuicBuilding& quic) {
-  const materials::MaterialCatalog& catalog = materials::MaterialCatalog::builtin();
-  Building building;
-  building.id = quic.id;
-  building.where = quic.where;
-  building.height_m = quic.height_m;
-  building.base_height_m = quic.base_height_m;
-  building.wall_material = catalog.default_wall();
-  building.roof_material = catalog.default_roof();
-  if (quic.geometry == QuicGeometry::polygon) {
-    building.footprint_m = normalised_footprint(quic.nodes_m, quic.nodes_where,
-                                                "QUIC building " + std::to_string(quic.id));
-    building.roof_u_axis_deg = 0;
-  } else {
-    // Elliptical buildings (geometry 2) are read as their bounding box.
-    building.footprint_m =
-        box_footprint(quic_box_corner(quic), quic.length_m, quic.width_m, quic.rotation_deg);
-    building.roof_u_axis_deg = quic.rotation_deg;
-  }
-  return building;
-}
-
 }  // namespace urbanray::scene

@@ -1,8 +1,7 @@
-// Stage 3 for buildings: a building description (from the scene file or from QUIC) -> a
-// validated scene::Building with a counter-clockwise footprint.
+// Stage 3 for buildings: a building description (from the scene file or from QUIC,
+// quic_description.h) -> a validated scene::Building with a counter-clockwise footprint.
 #pragma once
 
-#include "scene/quic_buildings_file.h"
 #include "scene/scene.h"
 #include "scene/scene_description.h"
 
@@ -13,10 +12,5 @@ namespace urbanray::scene {
 // negative base, an id out of range, unknown materials or a bad footprint. Does not check
 // that the id is unique (that needs the whole scene).
 Building build_building(const BuildingDescription& description);
-
-// A solid QUIC building, with the default wall and roof materials. Sizes were checked when
-// the file was read; a polygon footprint is checked here (errors at its "!Start Polygon"
-// line).
-Building build_quic_building(const QuicBuilding& quic);
 
 }  // namespace urbanray::scene

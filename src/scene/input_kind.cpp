@@ -69,43 +69,62 @@ std::string first_xml_element(std::string_view text) {
   return name;
 }
 
-std::string input_kind(std::string_view text) {
+InputFormat input_format(std::string_view text) {
   const std::string_view head = text.substr(0, kLookAhead);
-  if (starts_with(head, "II*\0"sv) || starts_with(head, "MM\0*"sv)) {
-    return "a TIFF image (a GeoTIFF raster?)";
-  }
-  if (starts_with(head, "\x89PNG")) return "a PNG image";
-  if (starts_with(head, "\xFF\xD8\xFF")) return "a JPEG image";
-  if (starts_with(head, "PK\x03\x04")) return "a ZIP archive (a zipped city model?)";
-  if (starts_with(head, "\x1F\x8B")) return "a gzip-compressed file";
-  if (std::find(head.begin(), head.end(), '\0') != head.end()) return "a binary file";
+  if (starts_with(head, "II*\0"sv) || starts_with(head, "MM\0*"sv)) return InputFormat::tiff;
+  if (starts_with(head, "\x89PNG")) return InputFormat::png;
+  if (starts_with(head, "\xFF\xD8\xFF")) return InputFormat::jpeg;
+  if (starts_with(head, "PK\x03\x04")) return InputFormat::zip;
+  if (starts_with(head, "\x1F\x8B")) return InputFormat::gzip;
+  if (std::find(head.begin(), head.end(), '\0') != head.end()) return InputFormat::binary;
   const std::string_view content = without_bom_and_blanks(head);
-  if (content.empty()) return "an empty file";
+  if (content.empty()) return InputFormat::empty;
   if (content.front() == '{' || content.front() == '[') {
     // A CityJSON file's "type" may come last (its keys are unordered): look at all of it.
     if (text.find("\"CityJSON\"") != std::string_view::npos ||
         content.find("\"CityObjects\"") != std::string_view::npos) {
-      return "a CityJSON city model (JSON with \"type\": \"CityJSON\")";
+      return InputFormat::city_json;
     }
     if (content.find("\"FeatureCollection\"") != std::string_view::npos) {
-      return "a GeoJSON file (JSON with \"type\": \"FeatureCollection\")";
+      return InputFormat::geojson;
     }
-    return "a JSON file";
+    return InputFormat::json;
   }
   if (content.front() == '<') {
-    const std::string root = first_xml_element(content);
-    if (root == "CityModel") return "a CityGML city model (XML with a <CityModel> root)";
-    if (root.empty()) return "an XML file";
-    return "an XML file with a <" + root + "> root";
+    return first_xml_element(content) == "CityModel" ? InputFormat::city_gml : InputFormat::xml;
   }
-  if (starts_with(content, "LOCATION,")) {
-    return "an EnergyPlus weather file (EPW; give it to urbanray run --epw)";
+  if (starts_with(content, "!QUIC")) return InputFormat::quic;
+  if (starts_with(content, "LOCATION,")) return InputFormat::epw;
+  if (starts_with(content, "%iy") || starts_with(content, "% iy")) return InputFormat::umep_met;
+  if (looks_like_obj(head)) return InputFormat::obj;
+  return InputFormat::text;
+}
+
+std::string input_kind(std::string_view text) {
+  switch (input_format(text)) {
+    case InputFormat::empty: return "an empty file";
+    case InputFormat::xml: {
+      const std::string root = first_xml_element(text);
+      return root.empty() ? "an XML file" : "an XML file with a <" + root + "> root";
+    }
+    case InputFormat::city_gml: return "a CityGML city model (XML with a <CityModel> root)";
+    case InputFormat::city_json: return "a CityJSON city model (JSON with \"type\": \"CityJSON\")";
+    case InputFormat::geojson: return "a GeoJSON file (JSON with \"type\": \"FeatureCollection\")";
+    case InputFormat::json: return "a JSON file";
+    case InputFormat::tiff: return "a TIFF image (a GeoTIFF raster?)";
+    case InputFormat::png: return "a PNG image";
+    case InputFormat::jpeg: return "a JPEG image";
+    case InputFormat::zip: return "a ZIP archive (a zipped city model?)";
+    case InputFormat::gzip: return "a gzip-compressed file";
+    case InputFormat::binary: return "a binary file";
+    case InputFormat::quic: return "a QUIC buildings file (QU_buildings.inp)";
+    case InputFormat::epw: return "an EnergyPlus weather file (EPW; give it to urbanray run --epw)";
+    case InputFormat::umep_met: return "a UMEP met file (give it to urbanray run --umep)";
+    case InputFormat::obj: return "a Wavefront OBJ mesh";
+    case InputFormat::text: break;
   }
-  if (starts_with(content, "%iy") || starts_with(content, "% iy")) {
-    return "a UMEP met file (give it to urbanray run --umep)";
-  }
-  if (looks_like_obj(head)) return "a Wavefront OBJ mesh";
-  return "a text file starting \"" + first_line(content) + "\"";
+  return "a text file starting \"" +
+         first_line(without_bom_and_blanks(text.substr(0, kLookAhead))) + "\"";
 }
 
 }  // namespace urbanray::scene

@@ -63,6 +63,28 @@ Located<T> project_value(T value, const std::string& path, const std::string& la
   return quic_value(value, FileLocation{path, 1, 1}, label);
 }
 
+// The ground of a project's buildings: their bounding box and a margin of the tallest top.
+struct QuicGroundExtent {
+  double x0_m = 0, y0_m = 0, x1_m = 0, y1_m = 0;
+};
+
+std::optional<QuicGroundExtent> quic_ground_extent(const std::vector<Building>& buildings) {
+  if (buildings.empty()) return std::nullopt;
+  double x0 = std::numeric_limits<double>::max(), y0 = x0;
+  double x1 = std::numeric_limits<double>::lowest(), y1 = x1;
+  double margin_m = 0;
+  for (const Building& building : buildings) {
+    for (const Vec2& p : building.footprint_m) {
+      x0 = std::min(x0, p.x);
+      y0 = std::min(y0, p.y);
+      x1 = std::max(x1, p.x);
+      y1 = std::max(y1, p.y);
+    }
+    margin_m = std::max(margin_m, building.top_m());
+  }
+  return QuicGroundExtent{x0 - margin_m, y0 - margin_m, x1 + margin_m, y1 + margin_m};
+}
+
 }  // namespace
 
 std::vector<BuildingDescription> quic_building_descriptions(const QuicBuildingsFile& file) {
@@ -98,23 +120,6 @@ void append_quic_buildings(SceneDescription& description, std::vector<std::strin
   if (const std::optional<std::string> warning = quic_canopy_warning(file)) {
     warnings.push_back(*warning);
   }
-}
-
-std::optional<QuicGroundExtent> quic_ground_extent(const std::vector<Building>& buildings) {
-  if (buildings.empty()) return std::nullopt;
-  double x0 = std::numeric_limits<double>::max(), y0 = x0;
-  double x1 = std::numeric_limits<double>::lowest(), y1 = x1;
-  double margin_m = 0;
-  for (const Building& building : buildings) {
-    for (const Vec2& p : building.footprint_m) {
-      x0 = std::min(x0, p.x);
-      y0 = std::min(y0, p.y);
-      x1 = std::max(x1, p.x);
-      y1 = std::max(y1, p.y);
-    }
-    margin_m = std::max(margin_m, building.top_m());
-  }
-  return QuicGroundExtent{x0 - margin_m, y0 - margin_m, x1 + margin_m, y1 + margin_m};
 }
 
 SceneDescription quic_project_description(const QuicBuildingsFile& file, const std::string& name) {

@@ -1,7 +1,9 @@
 // QUIC's buildings as scene descriptions (stage 2 of scene loading, scene_description.h): each
 // solid building of a QU_buildings.inp (quic_buildings_file.h) becomes a BuildingDescription
 // located at its lines of the QUIC file, so that the scene builder checks and builds it like
-// any <building>, and errors name the QUIC file and "QUIC building N". Two uses:
+// any <building>, and errors name the QUIC file and "QUIC building N". Rectangular and
+// elliptical buildings (read as their bounding box) become boxes rotated about
+// quic_box_corner, polygon ones footprints; default materials. Two uses:
 //
 //   <buildings quic="QU_buildings.inp"/> in a scene file: append_quic_buildings adds them after
 //   the file's own buildings;
@@ -19,9 +21,7 @@
 
 namespace urbanray::scene {
 
-// The solid buildings of the file, in file order: rectangular and elliptical ones (read as
-// their bounding box) as boxes rotated about quic_box_corner, polygon ones as footprints;
-// default materials.
+// The solid buildings of the file as building descriptions, in file order.
 std::vector<BuildingDescription> quic_building_descriptions(const QuicBuildingsFile& file);
 
 // The note that the file's canopies (vegetation) were skipped, when it had any.
@@ -38,12 +38,5 @@ void append_quic_buildings(SceneDescription& description, std::vector<std::strin
 // reflections near the edge land on it), and the buildings. Duplicate building numbers are an
 // InputError at the second one. `name` is the scene's name (the file's stem).
 SceneDescription quic_project_description(const QuicBuildingsFile& file, const std::string& name);
-
-// The ground quic_project_description gives buildings: x0, y0, x1, y1 in metres (none without
-// buildings). The buildings are the validated ones of the descriptions.
-struct QuicGroundExtent {
-  double x0_m = 0, y0_m = 0, x1_m = 0, y1_m = 0;
-};
-std::optional<QuicGroundExtent> quic_ground_extent(const std::vector<Building>& buildings);
 
 }  // namespace urbanray::scene

@@ -2,6 +2,7 @@
 // whole scene (quic_description.h: no site, default settings, a ground around the buildings).
 #include <filesystem>
 
+#include "scene/input_kind.h"
 #include "scene/quic_buildings_file.h"
 #include "scene/quic_description.h"
 #include "scene/scene_importer.h"
@@ -18,12 +19,8 @@ class QuicSceneImporter final : public SceneImporter {
   // By its first line, or by the .inp name QUIC gives it (whose errors the QUIC reader then
   // explains line by line).
   bool accepts(const SceneInput& input) const override {
-    std::string_view text = input.text;
-    while (!text.empty() && (text.front() == ' ' || text.front() == '\t' || text.front() == '\r' ||
-                             text.front() == '\n')) {
-      text.remove_prefix(1);
-    }
-    return text.starts_with("!QUIC") || std::filesystem::path(input.path).extension() == ".inp";
+    return input_format(input.text) == InputFormat::quic ||
+           std::filesystem::path(input.path).extension() == ".inp";
   }
   SceneDescription describe(const SceneInput& input,
                             std::vector<std::string>& warnings) const override {

@@ -1,7 +1,7 @@
 #include "scene/scene_builder.h"
 
+#include <array>
 #include <filesystem>
-#include <initializer_list>
 #include <map>
 #include <string>
 
@@ -87,14 +87,14 @@ std::int64_t integer_in_range(const std::optional<Located<std::int64_t>>& value,
   return value->value;
 }
 
-// One of `choices` (listed in the message when the value is none of them).
-std::size_t choice_of(const Located<std::string>& value, const char* attribute,
-                      std::initializer_list<const char*> choices) {
-  std::size_t index = 0;
+// The choice whose word (to_string) is the value; an error listing the words otherwise.
+template <typename Choice, std::size_t count>
+Choice choice_of(const Located<std::string>& value, const char* attribute,
+                 const std::array<Choice, count>& choices) {
   std::string listed;
-  for (const char* choice : choices) {
-    if (value.value == choice) return index;
-    listed += (index++ ? ", " : "") + std::string(choice);
+  for (const Choice choice : choices) {
+    if (value.value == to_string(choice)) return choice;
+    listed += (listed.empty() ? "" : ", ") + std::string(to_string(choice));
   }
   throw InputError(value.where, value.label + ": unknown " + attribute + " '" + value.value +
                                     "'; valid: " + listed);
@@ -113,15 +113,11 @@ PhysicsSettings build_physics(const std::optional<PhysicsDescription>& descripti
   physics.spin_up_days = as_int(
       integer_in_range(description->spin_up_days, "spin_up_days", 0, 30, physics.spin_up_days));
   if (description->sky) {
-    physics.sky = choice_of(*description->sky, "sky", {"perez", "isotropic"}) == 0
-                      ? DiffuseSky::perez
-                      : DiffuseSky::isotropic;
+    physics.sky = choice_of(*description->sky, "sky", kDiffuseSkies);
   }
   if (description->below_horizon) {
     physics.below_horizon =
-        choice_of(*description->below_horizon, "below_horizon", {"ground", "sky"}) == 0
-            ? BelowHorizonMiss::ground_beyond_domain
-            : BelowHorizonMiss::sky;
+        choice_of(*description->below_horizon, "below_horizon", kBelowHorizonMisses);
   }
   if (description->indoor_temperature_C) {
     physics.indoor_temperature_C = in_range(description->indoor_temperature_C,

@@ -19,9 +19,8 @@ class XmlSceneImporter final : public SceneImporter {
   // Any XML but another format's (a CityGML <CityModel>), and an empty file, whose error is
   // then the XML parser's: a scene file with a typo gets the scene reader's message.
   bool accepts(const SceneInput& input) const override {
-    const std::string kind = input_kind(input.text);
-    if (kind == "an empty file") return true;
-    return kind.starts_with("an XML file");
+    const InputFormat format = input_format(input.text);
+    return format == InputFormat::empty || format == InputFormat::xml;
   }
   SceneDescription describe(const SceneInput& input,
                             std::vector<std::string>& warnings) const override {

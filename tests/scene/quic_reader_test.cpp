@@ -8,6 +8,7 @@
 
 #include "scene/building_builder.h"
 #include "scene/quic_buildings_file.h"
+#include "scene/quic_description.h"
 #include "scene_test_support.h"
 
 namespace urbanray::scene {
@@ -70,10 +71,15 @@ TEST(QuicReader, ReadsTheFixture) {
   EXPECT_EQ(ellipse.geometry, QuicGeometry::elliptical);
 }
 
+// Solid building i of the file as the scene builds it (quic_description.h, build_building).
+Building quic_building(const QuicBuildingsFile& file, std::size_t i) {
+  return build_building(quic_building_descriptions(file).at(i));
+}
+
 TEST(QuicReader, BuildingCornersWorkedOutByHand) {
   const QuicBuildingsFile file = read_quic_buildings(kFixture);
   // Box: front midpoint (10, 20), W = 10: corner (10, 15), L = 30 along x.
-  const Building box = build_quic_building(file.buildings[0]);
+  const Building box = quic_building(file, 0);
   EXPECT_EQ(box.footprint_m, (std::vector<Vec2>{{10, 15}, {40, 15}, {40, 25}, {10, 25}}));
   EXPECT_EQ(box.roof_u_axis_deg, 0.0);
   EXPECT_EQ(box.height_m, 15.0);
@@ -82,7 +88,7 @@ TEST(QuicReader, BuildingCornersWorkedOutByHand) {
   // e_L = (sqrt3/2, 1/2), e_W = (-1/2, sqrt3/2); corner = (50, 50) - 5 e_W = (52.5, 50 - 2.5
   // sqrt3).
   const double s3 = std::sqrt(3.0);
-  const Building rotated = build_quic_building(file.buildings[1]);
+  const Building rotated = quic_building(file, 1);
   expect_corners(rotated.footprint_m, {{52.5, 50 - 2.5 * s3},
                                        {52.5 + 10 * s3, 60 - 2.5 * s3},
                                        {47.5 + 10 * s3, 60 + 2.5 * s3},
@@ -92,14 +98,14 @@ TEST(QuicReader, BuildingCornersWorkedOutByHand) {
   EXPECT_EQ(rotated.top_m(), 22.0);
 
   // The L-shaped polygon is given clockwise with its closing node: stored reversed, unclosed.
-  const Building polygon = build_quic_building(file.buildings[2]);
+  const Building polygon = quic_building(file, 2);
   EXPECT_EQ(polygon.footprint_m,
             (std::vector<Vec2>{{10, 60}, {10, 70}, {20, 70}, {20, 80}, {0, 80}, {0, 60}}));
   EXPECT_EQ(polygon.roof_u_axis_deg, 0.0);
 
   // Ellipse, as its bounding box: front midpoint (200, 100), rotated 90 degrees, L = 40, W = 20:
   // e_L = (0, 1), e_W = (-1, 0); corner = (200, 100) + (10, 0).
-  const Building ellipse = build_quic_building(file.buildings[3]);
+  const Building ellipse = quic_building(file, 3);
   EXPECT_EQ(ellipse.footprint_m,
             (std::vector<Vec2>{{210, 100}, {210, 140}, {190, 140}, {190, 100}}));
   EXPECT_EQ(ellipse.roof_u_axis_deg, 90.0);
@@ -267,7 +273,7 @@ TEST(QuicReaderErrors, SelfCrossingPolygonFootprint) {
   const QuicBuildingsFile file = parse_quic_buildings(
       "q.inp", one_polygon("1", "4", {"0\t0", "10\t10", "10\t0", "0\t10"}, "4"));
   EXPECT_TRUE(
-      throws_input_error([&] { build_quic_building(file.buildings[0]); }, "q.inp", 14, 1,
+      throws_input_error([&] { quic_building(file, 0); }, "q.inp", 14, 1,
                          "QUIC building 7: the footprint intersects itself: edge 1 (0,0 -> "
                          "10,10) crosses edge 3 (10,0 -> 0,10); expected a simple polygon"));
 }
