@@ -39,17 +39,13 @@ std::string sensors_csv(const pipeline::Run& run) {
   const radiation::SensorModel& sensors = run.sensor_model();
   const std::vector<const simulation::FieldDescriptor*> fields =
       pipeline::run_fields(simulation::FieldScope::sensor);
-  std::vector<std::size_t> field_index;  // into radiation::kSensorFields
-  for (const simulation::FieldDescriptor* field : fields) {
-    field_index.push_back(static_cast<std::size_t>(field - radiation::kSensorFields.data()));
-  }
   std::vector<SensorRow> rows;
   rows.reserve(sensors.readings().size());
   for (const radiation::SensorReading& reading : sensors.readings()) {
     const radiation::SensorPoint& sensor = sensors.sensors()[reading.sensor];
     SensorRow row{step_time_iso(run, reading.step), sensor.name, {}};
-    for (const std::size_t f : field_index) {
-      row.values.push_back(radiation::sensor_field_value(reading, sensor.six_directional, f));
+    for (const simulation::FieldDescriptor* field : fields) {
+      row.values.push_back(radiation::sensor_field_value(reading, sensor.six_directional, *field));
     }
     rows.push_back(std::move(row));
   }

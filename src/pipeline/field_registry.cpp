@@ -14,9 +14,10 @@ namespace {
 
 using simulation::FieldDescriptor;
 
-// The order of elements.csv's columns since the first release: the energy balance's terms,
-// then what explains them.
-constexpr auto kRunFields = std::to_array<const FieldDescriptor*>({
+// The per-element fields in the order of elements.csv's columns since the first release: the
+// energy balance's terms, then what explains them. (The sky view factor, fixed for a run, is
+// no column there; its place here is its place among the render modes.)
+constexpr auto kElementFields = std::to_array<const FieldDescriptor*>({
     &energy::kSurfaceTemperatureField,
     &radiation::kAbsorbedShortwaveField,
     &radiation::kIncomingLongwaveField,
@@ -26,30 +27,25 @@ constexpr auto kRunFields = std::to_array<const FieldDescriptor*>({
     &radiation::kReflectedShortwaveField,
     &radiation::kMirroredShortwaveField,
     &radiation::kTransmittedShortwaveField,
-    // The sensors' fields, in sensors.csv's order.
-    &radiation::kSensorFields[0],
-    &radiation::kSensorFields[1],
-    &radiation::kSensorFields[2],
-    &radiation::kSensorFields[3],
-    &radiation::kSensorFields[4],
-    &radiation::kSensorFields[5],
-    &radiation::kSensorFields[6],
-    &radiation::kSensorFields[7],
-    &radiation::kSensorFields[8],
-    &radiation::kSensorFields[9],
-    &radiation::kSensorFields[10],
-    &radiation::kSensorFields[11],
-    &radiation::kSensorFields[12],
-    &radiation::kSensorFields[13],
 });
+
+// Every field: the per-element ones, then the sensors' in sensors.csv's order.
+const std::vector<const FieldDescriptor*>& all_fields() {
+  static const std::vector<const FieldDescriptor*> fields = [] {
+    std::vector<const FieldDescriptor*> list(kElementFields.begin(), kElementFields.end());
+    for (const FieldDescriptor& field : radiation::kSensorFields) list.push_back(&field);
+    return list;
+  }();
+  return fields;
+}
 
 }  // namespace
 
-std::span<const FieldDescriptor* const> run_fields() { return kRunFields; }
+std::span<const FieldDescriptor* const> run_fields() { return all_fields(); }
 
 std::vector<const FieldDescriptor*> run_fields(simulation::FieldScope scope) {
   std::vector<const FieldDescriptor*> fields;
-  for (const FieldDescriptor* field : kRunFields) {
+  for (const FieldDescriptor* field : all_fields()) {
     if (field->scope == scope) fields.push_back(field);
   }
   return fields;
@@ -71,7 +67,8 @@ const FieldDescriptor* run_field_of_mode(std::string_view mode) {
 }
 
 bool is_run_field(const FieldDescriptor& field) {
-  return std::find(kRunFields.begin(), kRunFields.end(), &field) != kRunFields.end();
+  const std::vector<const FieldDescriptor*>& fields = all_fields();
+  return std::find(fields.begin(), fields.end(), &field) != fields.end();
 }
 
 }  // namespace urbanray::pipeline

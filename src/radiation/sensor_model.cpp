@@ -9,8 +9,10 @@
 namespace urbanray::radiation {
 
 std::optional<double> sensor_field_value(const SensorReading& reading, bool six_directional,
-                                         std::size_t field) {
-  UR_CHECK_LT(field, kSensorFields.size(), "a sensor field");
+                                         const simulation::FieldDescriptor& descriptor) {
+  std::size_t field = 0;
+  while (field < kSensorFields.size() && &kSensorFields[field] != &descriptor) ++field;
+  UR_CHECK_LT(field, kSensorFields.size(), "a field of kSensorFields");
   constexpr std::size_t kDirections = kSixDirections.size();
   if (field < 2 * kDirections) {
     if (!six_directional) return std::nullopt;

@@ -102,10 +102,10 @@ inline constexpr std::array<simulation::FieldDescriptor, 14> kSensorFields{
                              "longwave received by a plane sensor"),
 };
 
-// The value of kSensorFields[field] in a reading of a sensor of that kind; nothing for the
+// The value of a field of kSensorFields in a reading of a sensor of that kind; nothing for the
 // fields a sensor of its kind does not have.
 std::optional<double> sensor_field_value(const SensorReading& reading, bool six_directional,
-                                         std::size_t field);
+                                         const simulation::FieldDescriptor& field);
 
 struct SensorSettings {
   int rays = kDefaultPhysics.sensor_rays;  // per sensor plane

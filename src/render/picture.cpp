@@ -39,7 +39,7 @@ Picture make_picture(scene::Scene scene, const Camera& camera, const PictureRequ
   const scene::Location location = scene.location;
   std::optional<ValueRange> range = request.range;
 
-  // Step 2: the inputs (geometry and fields) and the step or time of the picture.
+  // Step 1: the inputs (geometry and fields) and the step or time of the picture.
   std::unique_ptr<RenderInputs> inputs;
   std::size_t step = 0;
   std::optional<sky::LocalDateTime> picture_time;  // none for sky_view without a run
@@ -108,7 +108,7 @@ Picture make_picture(scene::Scene scene, const Camera& camera, const PictureRequ
 
   if (request.range_over_period) range = inputs->field_range(mode, material_detail);
 
-  // Step 3: the picture.
+  // Step 2: the picture.
   const Renderer renderer(inputs->mesh(), inputs->render_tracer());
   std::string what = std::string(mode.name());
   if (picture_time && (mode.is_visual() || is_step_field_mode(mode))) {

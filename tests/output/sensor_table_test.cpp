@@ -28,8 +28,8 @@ const std::vector<const simulation::FieldDescriptor*>& sensor_fields() {
 SensorRow row_of(const std::string& time, const std::string& sensor, bool six_directional,
                  const radiation::SensorReading& reading) {
   SensorRow row{time, sensor, {}};
-  for (std::size_t f = 0; f < radiation::kSensorFields.size(); ++f) {
-    row.values.push_back(radiation::sensor_field_value(reading, six_directional, f));
+  for (const simulation::FieldDescriptor* field : sensor_fields()) {
+    row.values.push_back(radiation::sensor_field_value(reading, six_directional, *field));
   }
   return row;
 }
