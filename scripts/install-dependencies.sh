@@ -12,6 +12,9 @@ packages=(
   libembree-dev libtbb-dev libpugixml-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libbenchmark-dev
   libpng-dev
+  # city models: GEOS for polygon booleans (party walls, merged faces, repairs); GDAL for
+  # zipped models and rasters
+  libgeos-dev libgdal-dev
   # urbanray view: GLFW windows with OpenGL (Mesa's software renderer where there is no GPU),
   # and a virtual X display for running it headless (xvfb-run, as the tests do)
   libglfw3-dev libgl-dev libgl1-mesa-dri xvfb xauth

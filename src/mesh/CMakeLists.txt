@@ -10,6 +10,7 @@ urbanray_module(mesh
     mesh.cpp
     element.cpp
     merged_primitives.cpp
+    shared_walls.cpp
   PUBLIC_DEPS urbanray::core urbanray::materials urbanray::scene
   PRIVATE_DEPS TBB::tbb
 )

@@ -40,13 +40,22 @@ struct FaceFrame {
 };
 
 // The face's outline in face coordinates: a region given as rings. A point belongs to the
-// face when it is inside (even-odd) at least one ring group of `included` and inside none of
-// `excluded`. Walls, roofs and free surfaces have one included ring; the ground has its
-// rectangle included and every building footprint on it excluded (footprints may overlap
-// each other and the ground's edge).
+// face when it is inside at least one ring of `included` and inside no excluded region; the
+// rings of one excluded region count by even-odd. Walls, roofs and free surfaces have one
+// included ring per polygon and their holes (courtyards, the cut-out part of a party wall) as
+// excluded rings; the ground has its rectangle included and every building footprint on it
+// excluded, a footprint and its courtyards as one region (footprints may overlap each other
+// and the ground's edge).
 struct FaceOutline {
   std::vector<std::vector<Vec2>> included;
   std::vector<std::vector<Vec2>> excluded;
+  // The excluded region of each excluded ring, when rings share one; empty: every excluded
+  // ring is a region of its own.
+  std::vector<std::uint32_t> excluded_region;
+
+  std::uint32_t region_of_excluded(std::size_t ring) const {
+    return excluded_region.empty() ? static_cast<std::uint32_t>(ring) : excluded_region[ring];
+  }
 };
 
 struct Face {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "core/angles.h"
 #include "core/check.h"
@@ -86,50 +87,131 @@ Face roof_face(const scene::Building& building) {
   face.extent_m = shifted.extent;
   face.area_m2 = std::abs(signed_area(shifted.ring));
   face.outline.included.push_back(std::move(shifted.ring));
+  for (const std::vector<Vec2>& hole : building.footprint_holes_m) {
+    std::vector<Vec2> hole_ring;
+    hole_ring.reserve(hole.size());
+    for (const Vec2& p : hole) {
+      hole_ring.push_back(Vec2{p.x * u_axis.x + p.y * u_axis.y, p.x * v_axis.x + p.y * v_axis.y} -
+                          shifted.min);
+    }
+    face.area_m2 -= std::abs(signed_area(hole_ring));
+    face.outline.excluded.push_back(std::move(hole_ring));
+  }
   return face;
 }
 
-// A free surface: normal by Newell's method (counter-clockwise is the front), u =
-// normalize(cross(z, n)) or east when the surface is horizontal, v = cross(n, u). The
-// polygon is projected onto the plane through its mean point.
-Face free_face(const scene::Surface& surface, std::uint32_t surface_index) {
-  const Vec3 newell = newell_normal(surface.polygon_m);
+// The frame of a plane polygon given in world coordinates: normal by Newell's method
+// (counter-clockwise is the front), u = normalize(cross(z, n)) or east when the polygon is
+// horizontal, v = cross(n, u); the origin on the plane through the outer ring's mean point, at
+// the corner (min u, min v) of the outline. Holes are projected onto the same plane.
+struct PlaneOutline {
+  FaceFrame frame;
+  Vec2 extent_m;
+  FaceOutline outline;
+  double area_m2 = 0.0;
+};
+std::optional<PlaneOutline> plane_outline(const std::vector<Vec3>& outer,
+                                          const std::vector<std::vector<Vec3>>& holes) {
+  const Vec3 newell = newell_normal(outer);
   const double twice_area = length(newell);
-  if (!(twice_area > 0.0) || !std::isfinite(twice_area)) {
-    throw InputError(surface.where, "<surface name=\"" + surface.name +
-                                        "\">: the polygon has no area (its vertices are "
-                                        "collinear), so it has no front side");
-  }
+  if (!(twice_area > 0.0) || !std::isfinite(twice_area)) return std::nullopt;
   const Vec3 normal = newell / twice_area;
   const Vec3 horizontal = cross(kUp, normal);
   // |n_z| ~ 1: cross(z, n) vanishes and the surface counts as horizontal.
   const Vec3 u_axis = length(horizontal) < 1e-9 ? kEast : normalize(horizontal);
   const Vec3 v_axis = cross(normal, u_axis);
 
-  const Vec3 anchor = surface.polygon_m.front();
+  const Vec3 anchor = outer.front();
   double offset_m = 0.0;
-  std::vector<Vec2> ring;
-  ring.reserve(surface.polygon_m.size());
-  for (const Vec3& p : surface.polygon_m) {
-    const Vec3 d = p - anchor;
-    ring.push_back({dot(d, u_axis), dot(d, v_axis)});
-    offset_m += dot(d, normal);
-  }
-  offset_m /= static_cast<double>(surface.polygon_m.size());
-  RingInFrame shifted = shift_to_bounding_box(std::move(ring));
+  auto project = [&](const std::vector<Vec3>& points) {
+    std::vector<Vec2> ring;
+    ring.reserve(points.size());
+    for (const Vec3& p : points) {
+      const Vec3 d = p - anchor;
+      ring.push_back({dot(d, u_axis), dot(d, v_axis)});
+    }
+    return ring;
+  };
+  for (const Vec3& p : outer) offset_m += dot(p - anchor, normal);
+  offset_m /= static_cast<double>(outer.size());
+  RingInFrame shifted = shift_to_bounding_box(project(outer));
 
+  PlaneOutline result;
+  result.frame.u_axis = u_axis;
+  result.frame.v_axis = v_axis;
+  result.frame.normal = normal;
+  result.frame.origin =
+      anchor + u_axis * shifted.min.x + v_axis * shifted.min.y + normal * offset_m;
+  result.extent_m = shifted.extent;
+  result.area_m2 = std::abs(signed_area(shifted.ring));
+  result.outline.included.push_back(std::move(shifted.ring));
+  for (const auto& hole : holes) {
+    std::vector<Vec2> ring = project(hole);
+    for (Vec2& p : ring) p = p - shifted.min;
+    result.area_m2 -= std::abs(signed_area(ring));
+    result.outline.excluded.push_back(std::move(ring));
+  }
+  return result;
+}
+
+// A free surface: the frame of plane_outline.
+Face free_face(const scene::Surface& surface, std::uint32_t surface_index) {
+  std::optional<PlaneOutline> plane = plane_outline(surface.polygon_m, {});
+  if (!plane) {
+    throw InputError(surface.where, "<surface name=\"" + surface.name +
+                                        "\">: the polygon has no area (its vertices are "
+                                        "collinear), so it has no front side");
+  }
   Face face;
   face.kind = SurfaceKind::free;
   face.surface_index = surface_index;
   face.material = surface.material;
-  face.frame.u_axis = u_axis;
-  face.frame.v_axis = v_axis;
-  face.frame.normal = normal;
-  face.frame.origin = anchor + u_axis * shifted.min.x + v_axis * shifted.min.y + normal * offset_m;
-  face.extent_m = shifted.extent;
-  face.area_m2 = std::abs(signed_area(shifted.ring));
-  face.outline.included.push_back(std::move(shifted.ring));
+  face.frame = plane->frame;
+  face.extent_m = plane->extent_m;
+  face.area_m2 = plane->area_m2;
+  face.outline = std::move(plane->outline);
   return face;
+}
+
+// Floors of a hull that lie on the ground (within this height) touch it and are no faces.
+constexpr double kFloorOnGround_m = 0.01;
+// Walls of a hull whose normal is within this of horizontal (|n_z| below it) carry windows.
+constexpr double kWindowedWallMaxNormalZ = 0.05;
+
+// The faces of a building given as a hull (a city model's building): one per polygon, in
+// the plane_outline frame, walls of a typed building with its windows; floors on the ground
+// are left out.
+void add_hull_faces(const scene::Scene& scene, const scene::Building& building,
+                    std::vector<Face>& faces) {
+  for (const scene::HullPolygon& polygon : building.hull) {
+    if (polygon.kind == scene::HullSurfaceKind::floor && scene.ground) {
+      double highest_m = -std::numeric_limits<double>::infinity();
+      for (const Vec3& p : polygon.outer_m) highest_m = std::max(highest_m, p.z);
+      if (highest_m <= kFloorOnGround_m) continue;
+    }
+    std::optional<PlaneOutline> plane = plane_outline(polygon.outer_m, polygon.holes_m);
+    UR_CHECK(plane.has_value(), "hull polygons have an area (checked when imported)");
+    Face face;
+    // Undersides of overhangs are part of the envelope as walls are (the energy balance
+    // treats walls and roofs alike; only the ground differs).
+    face.kind =
+        polygon.kind == scene::HullSurfaceKind::roof ? SurfaceKind::roof : SurfaceKind::wall;
+    face.building_id = building.id;
+    face.material = polygon.kind == scene::HullSurfaceKind::roof ? building.roof_material
+                                                                 : building.wall_material;
+    face.frame = plane->frame;
+    face.extent_m = plane->extent_m;
+    face.area_m2 = plane->area_m2;
+    face.outline = std::move(plane->outline);
+    if (polygon.kind == scene::HullSurfaceKind::wall && building.building_type &&
+        scene.building_types != nullptr &&
+        std::abs(face.frame.normal.z) < kWindowedWallMaxNormalZ) {
+      face.layout =
+          materials::FaceLayout::windowed(scene.building_types->type(*building.building_type),
+                                          face.extent_m, building.wall_material);
+    }
+    faces.push_back(std::move(face));
+  }
 }
 
 // The ground: u east, v north, origin at (x0, y0, 0); its rectangle minus the footprints of
@@ -145,14 +227,39 @@ Face ground_face(const scene::Scene& scene) {
   face.frame.origin = {ground.x0_m, ground.y0_m, 0.0};
   face.extent_m = {ground.x1_m - ground.x0_m, ground.y1_m - ground.y0_m};
   face.outline.included.push_back(rectangle(face.extent_m));
+  // Each footprint with its courtyards is one excluded region; a hull building's footprint
+  // is each of its floors on the ground.
+  auto exclude = [&](const std::vector<Vec2>& ring_m, std::uint32_t region) {
+    std::vector<Vec2> ring;
+    ring.reserve(ring_m.size());
+    for (const Vec2& p : ring_m) ring.push_back({p.x - ground.x0_m, p.y - ground.y0_m});
+    face.outline.excluded.push_back(std::move(ring));
+    face.outline.excluded_region.push_back(region);
+  };
+  auto flat = [](const std::vector<Vec3>& ring_m) {
+    std::vector<Vec2> ring;
+    ring.reserve(ring_m.size());
+    for (const Vec3& p : ring_m) ring.push_back({p.x, p.y});
+    return ring;
+  };
+  std::uint32_t region = 0;
   for (const scene::Building& building : scene.buildings) {
     if (building.base_height_m != 0.0) continue;
-    std::vector<Vec2> ring;
-    ring.reserve(building.footprint_m.size());
-    for (const Vec2& p : building.footprint_m) {
-      ring.push_back({p.x - ground.x0_m, p.y - ground.y0_m});
+    if (building.hull.empty()) {
+      exclude(building.footprint_m, region);
+      for (const auto& hole : building.footprint_holes_m) exclude(hole, region);
+      ++region;
+      continue;
     }
-    face.outline.excluded.push_back(std::move(ring));
+    for (const scene::HullPolygon& polygon : building.hull) {
+      if (polygon.kind != scene::HullSurfaceKind::floor) continue;
+      double highest_m = -std::numeric_limits<double>::infinity();
+      for (const Vec3& p : polygon.outer_m) highest_m = std::max(highest_m, p.z);
+      if (highest_m > kFloorOnGround_m) continue;
+      exclude(flat(polygon.outer_m), region);
+      for (const auto& hole : polygon.holes_m) exclude(flat(hole), region);
+      ++region;
+    }
   }
   face.area_m2 = region_area(
       face.outline, make_patch_grid(face.extent_m, scene.settings.patch_size_m).u_bounds_m);
@@ -164,23 +271,33 @@ Face ground_face(const scene::Scene& scene) {
 std::vector<Face> build_faces(const scene::Scene& scene) {
   std::vector<Face> faces;
   for (const scene::Building& building : scene.buildings) {
+    if (!building.hull.empty()) {
+      add_hull_faces(scene, building, faces);
+      continue;
+    }
     const auto& footprint = building.footprint_m;
     UR_CHECK_GE(footprint.size(), 3, "a footprint has at least 3 points");
     UR_CHECK_GT(signed_area(footprint), 0.0, "footprints are counter-clockwise seen from above");
-    for (std::size_t i = 0; i < footprint.size(); ++i) {
-      const Vec2 a = footprint[i];
-      const Vec2 b = footprint[(i + 1) % footprint.size()];
-      if (a == b) continue;  // a repeated point makes no wall
-      faces.push_back(wall_face(building, a, b));
-      // Walls of a typed building carry its windows (materials/face_layout.h).
-      if (building.building_type && scene.building_types != nullptr) {
-        // The wall between the windows is the building's wall material: the type's base
-        // material unless the building names its own (scene-format.md).
-        faces.back().layout =
-            materials::FaceLayout::windowed(scene.building_types->type(*building.building_type),
-                                            faces.back().extent_m, building.wall_material);
+    // One wall per edge of the footprint, then of each courtyard: a courtyard's ring runs
+    // clockwise, so the right of each edge - where wall_face's normal points - is the yard.
+    auto add_walls_along = [&](const std::vector<Vec2>& ring) {
+      for (std::size_t i = 0; i < ring.size(); ++i) {
+        const Vec2 a = ring[i];
+        const Vec2 b = ring[(i + 1) % ring.size()];
+        if (a == b) continue;  // a repeated point makes no wall
+        faces.push_back(wall_face(building, a, b));
+        // Walls of a typed building carry its windows (materials/face_layout.h). The wall
+        // between the windows is the building's wall material: the type's base material
+        // unless the building names its own (scene-format.md).
+        if (building.building_type && scene.building_types != nullptr) {
+          faces.back().layout =
+              materials::FaceLayout::windowed(scene.building_types->type(*building.building_type),
+                                              faces.back().extent_m, building.wall_material);
+        }
       }
-    }
+    };
+    add_walls_along(footprint);
+    for (const std::vector<Vec2>& hole : building.footprint_holes_m) add_walls_along(hole);
     faces.push_back(roof_face(building));
   }
   for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {

@@ -10,6 +10,7 @@
 #include "mesh/face_builder.h"
 #include "mesh/face_patcher.h"
 #include "mesh/patch_grid.h"
+#include "mesh/shared_walls.h"
 
 namespace urbanray::mesh {
 namespace {
@@ -55,6 +56,7 @@ Mesh build_mesh(const scene::Scene& scene) {
 
   Mesh mesh;
   mesh.faces = build_faces(scene);
+  mesh.shared_walls = cut_shared_walls(mesh.faces);
   const std::size_t face_count = mesh.faces.size();
 
   // Room for the grid cells of every face: an upper bound of the patch count, and about the

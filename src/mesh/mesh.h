@@ -13,6 +13,7 @@
 #include "core/vec.h"
 #include "mesh/face.h"
 #include "mesh/patch.h"
+#include "mesh/shared_walls.h"
 #include "scene/scene.h"
 
 namespace urbanray::mesh {
@@ -23,6 +24,7 @@ struct Mesh {
   std::vector<Vec3f> vertices;                           // world coordinates
   std::vector<std::array<std::uint32_t, 4>> primitives;  // indices into vertices
   std::vector<std::uint32_t> primitive_patch;            // primitive -> patch id
+  SharedWallReport shared_walls;  // the party walls cut out of the faces (shared_walls.h)
 
   // Triangles the primitives represent: 2 per quad, 1 per quad with v2 == v3.
   std::size_t triangle_count() const;
@@ -31,7 +33,8 @@ struct Mesh {
   }
 };
 
-// Faces of every wall, roof, free surface and the ground, patches at most
+// Faces of every wall, roof, free surface and the ground, their shared parts cut out
+// (shared_walls.h), patches at most
 // scene.settings.patch_size_m on a side, and their primitives.
 Mesh build_mesh(const scene::Scene& scene);
 

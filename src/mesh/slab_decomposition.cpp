@@ -32,10 +32,16 @@ SlabDecomposition::SlabDecomposition(const FaceOutline& outline,
   UR_CHECK(std::is_sorted(column_bounds_.begin(), column_bounds_.end()), "column bounds increase");
 
   // Step 1: the non-vertical edges of every ring, included rings first.
+  // Rings of one excluded region share a parity counter ("ring" below), so a footprint's
+  // courtyard, inside the footprint's outer ring, is outside the region.
   auto add_rings = [&](const std::vector<std::vector<Vec2>>& rings, bool excluded) {
-    for (const auto& ring : rings) {
-      const auto ring_index = static_cast<std::uint32_t>(ring_excluded_.size());
-      ring_excluded_.push_back(excluded ? 1 : 0);
+    const auto first_index = static_cast<std::uint32_t>(ring_excluded_.size());
+    for (std::size_t r = 0; r < rings.size(); ++r) {
+      const auto& ring = rings[r];
+      const std::uint32_t ring_index =
+          excluded ? first_index + outline.region_of_excluded(r) : first_index + std::uint32_t(r);
+      if (ring_excluded_.size() <= ring_index) ring_excluded_.resize(ring_index + 1, 0);
+      ring_excluded_[ring_index] = excluded ? 1 : 0;
       for (std::size_t i = 0; i < ring.size(); ++i) {
         Vec2 a = ring[i];
         Vec2 b = ring[(i + 1) % ring.size()];

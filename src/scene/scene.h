@@ -51,10 +51,46 @@ struct Ground {
   FileLocation where;
 };
 
-// A building: a footprint extruded vertically from base_height_m to base_height_m + height_m.
+// What a polygon of a building's hull is (CityGML's and CityJSON's semantic surfaces; a
+// polygon without semantics is classified by its normal when it is imported).
+enum class HullSurfaceKind : std::uint8_t {
+  wall,   // WallSurface (and walls that are not vertical)
+  roof,   // RoofSurface
+  floor,  // GroundSurface, and the undersides of overhangs and passages (OuterFloorSurface...)
+};
+
+// A planar polygon of a building's hull: an outer ring, counter-clockwise seen from outside,
+// and the holes in it, all in the plane of the outer ring; no repeated closing points.
+struct HullPolygon {
+  HullSurfaceKind kind = HullSurfaceKind::wall;
+  std::vector<Vec3> outer_m;
+  std::vector<std::vector<Vec3>> holes_m;
+};
+
+// What a city model says about a building beyond its shape; each is unset when the model
+// does not say it. <cityConfiguration> rules can select by them (scene-format.md).
+struct BuildingAttributes {
+  std::string source_id;  // the model's id of the object ("NL.IMBAG.Pand.0503100000000101")
+  std::string function;   // "residential", CityGML function codes as written
+  std::optional<int> year_of_construction;
+  std::optional<int> storeys_above_ground;
+  std::string roof_type;  // as written: "1000" (flat in the AdV code list), "gabled", ...
+  std::optional<double> measured_height_m;
+};
+
+// A building: a footprint extruded vertically from base_height_m to base_height_m + height_m,
+// or (from a city model) a hull of planar polygons.
 struct Building {
   int id = 0;                     // unique in the scene
   std::vector<Vec2> footprint_m;  // counter-clockwise seen from above, no repeated closing point
+  // Courtyards: rings inside the footprint, clockwise seen from above, not touching it or
+  // each other. Their edges make inner walls; the roof and the ground have them as holes.
+  std::vector<std::vector<Vec2>> footprint_holes_m;
+  // Non-empty: the building is these polygons (its walls, roofs and floors), and footprint_m,
+  // base_height_m and height_m describe them (the outline of its largest floor, its lowest
+  // point, its height above it) for <cityConfiguration> rules and sensor checks.
+  std::vector<HullPolygon> hull;
+  BuildingAttributes attributes;
   double base_height_m = 0.0;
   double height_m = 0.0;  // > 0
   // Direction of the roof's u axis, counter-clockwise from east: a box's rotation_deg, 0 for
@@ -123,8 +159,17 @@ struct Camera {
   FileLocation where;
 };
 
+// Where the scene's coordinates are: urbanray computes in a local frame whose origin is the
+// point `origin_m` of the input's coordinates (chosen from the data's bounds so that single-
+// precision ray tracing keeps millimetres), with the input's coordinate reference system.
+struct Georeference {
+  std::string crs;  // as the input names it ("EPSG:7415"); empty when it names none
+  Vec3 origin_m;    // input coordinates of the local origin; every position here is relative to it
+};
+
 struct Scene {
   std::string name;
+  Georeference georeference;
   std::filesystem::path source_path;  // the scene file, for resolving relative paths
   Location location;
   Settings settings;

@@ -13,5 +13,6 @@ urbanray_test(urbanray_mesh_tests
     random_footprint_test.cpp
     detailed_elements_test.cpp
     merged_primitives_test.cpp
+    courtyard_test.cpp
   DEPS urbanray::mesh urbanray::materials urbanray::core urbanray_test_support TBB::tbb)
 target_include_directories(urbanray_mesh_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -15,4 +15,5 @@ urbanray_test(urbanray_viewfactor_tests
     hemisphere_batch_test.cpp
     serial_reference_test.cpp
     specular_sun_test.cpp
+    shared_walls_test.cpp
   DEPS urbanray::viewfactor urbanray::mesh urbanray::rt urbanray::sky TBB::tbb urbanray_test_support)
