@@ -18,9 +18,11 @@ find_package(TBB REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-# Polygon booleans for city models (core/planar_region.h); GDAL for rasters and zipped models.
+# Polygon booleans for city models (core/planar_region.h); GDAL for rasters and zipped models;
+# PROJ for the latitude and longitude of a model's origin.
 find_package(GEOS 3.9 REQUIRED CONFIG)
 find_package(GDAL REQUIRED CONFIG)
+find_package(PROJ REQUIRED CONFIG)
 if(URBANRAY_WITH_EMBREE)
   find_package(embree 3 REQUIRED)
 endif()

@@ -14,7 +14,7 @@ packages=(
   libpng-dev
   # city models: GEOS for polygon booleans (party walls, merged faces, repairs); GDAL for
   # zipped models and rasters
-  libgeos-dev libgdal-dev
+  libgeos-dev libgdal-dev libproj-dev
   # urbanray view: GLFW windows with OpenGL (Mesa's software renderer where there is no GPU),
   # and a virtual X display for running it headless (xvfb-run, as the tests do)
   libglfw3-dev libgl-dev libgl1-mesa-dri xvfb xauth

@@ -198,4 +198,19 @@ PlanarRegion made_valid(const PolygonWithHoles& polygon, double grid_m) {
   return region_union(to_region(valid), grid_m);
 }
 
+std::vector<std::array<Vec2, 3>> triangulated(const PolygonWithHoles& polygon) {
+  std::vector<std::array<Vec2, 3>> triangles;
+  if (polygon.outer.size() < 3) return triangles;
+  const Geometry geometry = checked(make_polygon(polygon), "construction");
+  const Geometry result = checked(
+      GEOSConstrainedDelaunayTriangulation_r(context().handle, geometry.get()), "triangulation");
+  PlanarRegion pieces;
+  collect_polygons(result.get(), pieces);
+  for (const PolygonWithHoles& piece : pieces) {
+    if (piece.outer.size() != 3) continue;  // GEOS returns triangles only
+    triangles.push_back({piece.outer[0], piece.outer[1], piece.outer[2]});
+  }
+  return triangles;
+}
+
 }  // namespace urbanray

@@ -5,6 +5,7 @@
 // meant to coincide do.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "core/vec.h"
@@ -43,5 +44,10 @@ bool is_valid_polygon(const PolygonWithHoles& polygon);
 // MakeValid, "linework" method: the same area a reader sees by even-odd), zero-area spikes
 // and repeated points dropped. Empty when nothing with area is left.
 PlanarRegion made_valid(const PolygonWithHoles& polygon, double grid_m = kRegionGrid_m);
+
+// The polygon cut into triangles, counter-clockwise, using only its own vertices: the
+// constrained Delaunay triangulation (GEOS >= 3.10), which among all triangulations
+// maximises the smallest angle, so the cut does not depend on where the rings start.
+std::vector<std::array<Vec2, 3>> triangulated(const PolygonWithHoles& polygon);
 
 }  // namespace urbanray

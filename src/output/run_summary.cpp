@@ -31,6 +31,13 @@ void visit_summary(Visitor& v, S& s) {
   v.value("urbanray_version", s.urbanray_version);
   v.value("scene", s.scene);
   v.value("ray_tracer", s.ray_tracer);
+  v.object("georeference", [&] {
+    v.value("crs", s.georeference.crs);
+    v.value("origin_x_m", s.georeference.origin_x_m);
+    v.value("origin_y_m", s.georeference.origin_y_m);
+    v.value("origin_z_m", s.georeference.origin_z_m);
+    v.value("party_wall_m2", s.georeference.party_wall_m2);
+  });
   v.object("counts", [&] {
     v.value("buildings", s.counts.buildings);
     v.value("patches", s.counts.patches);
@@ -248,6 +255,9 @@ RunSummary summarize_run(const pipeline::Run& run) {
   RunSummary s;
   s.urbanray_version = kVersion;
   s.scene = run.scene().name;
+  const scene::Georeference& georeference = run.scene().georeference;
+  s.georeference = {georeference.crs, georeference.origin_m.x, georeference.origin_m.y,
+                    georeference.origin_m.z, run.mesh().shared_walls.hidden_area_m2};
   s.ray_tracer = std::string(run.tracer().backend_name());
 
   s.counts = {run.scene().buildings.size(),

@@ -27,6 +27,13 @@ struct RunSummary {
   std::string urbanray_version;
   std::string scene;
   std::string ray_tracer;
+  // Where the local coordinates of every output are (scene/local_origin.h), and the party
+  // walls the mesh left out (mesh/shared_walls.h).
+  struct Georeference {
+    std::string crs;  // empty when the input names none
+    double origin_x_m = 0.0, origin_y_m = 0.0, origin_z_m = 0.0;
+    double party_wall_m2 = 0.0;
+  } georeference;
   struct Counts {
     std::size_t buildings = 0;
     std::size_t patches = 0;

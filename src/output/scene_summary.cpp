@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/number_format.h"
+
 namespace urbanray::output {
 
 SceneSummary summarize(const scene::Scene& scene, const mesh::Mesh& mesh) {
@@ -15,6 +17,8 @@ SceneSummary summarize(const scene::Scene& scene, const mesh::Mesh& mesh) {
   summary.patches = mesh.patches.size();
   summary.triangles = mesh.triangle_count();
   summary.sensors = scene.sensors.size();
+  summary.party_wall_m2 = mesh.shared_walls.hidden_area_m2;
+  summary.georeference = scene.georeference;
   for (const auto& patch : mesh.patches) {
     switch (patch.kind) {
       case mesh::SurfaceKind::wall: summary.area.wall_m2 += patch.area_m2; break;
@@ -39,6 +43,11 @@ std::string summary_json(const SceneSummary& summary) {
         {"roof", summary.area.roof_m2},
         {"ground", summary.area.ground_m2},
         {"free", summary.area.free_m2}}},
+      {"party_wall_m2", summary.party_wall_m2},
+      {"crs", summary.georeference.crs},
+      {"origin_m",
+       {summary.georeference.origin_m.x, summary.georeference.origin_m.y,
+        summary.georeference.origin_m.z}},
   };
   return json.dump(2) + "\n";
 }
@@ -52,7 +61,12 @@ std::string summary_text(const SceneSummary& summary) {
          "\n" + "faces      " + std::to_string(summary.faces) + "\n" + "patches    " +
          std::to_string(summary.patches) + "\n" + "triangles  " +
          std::to_string(summary.triangles) + "\n" + "sensors    " +
-         std::to_string(summary.sensors) + "\n" + "area_m2    " + areas + "\n";
+         std::to_string(summary.sensors) + "\n" + "area_m2    " + areas + "\n" + "party_wall_m2  " +
+         format_number(summary.party_wall_m2) + " (hidden, both sides)\n" + "origin     " +
+         format_number(summary.georeference.origin_m.x) + " " +
+         format_number(summary.georeference.origin_m.y) + " " +
+         format_number(summary.georeference.origin_m.z) + " m" +
+         (summary.georeference.crs.empty() ? "" : " in " + summary.georeference.crs) + "\n";
 }
 
 }  // namespace urbanray::output

@@ -24,13 +24,16 @@ struct SceneSummary {
   std::size_t patches = 0;
   std::size_t triangles = 0;
   std::size_t sensors = 0;
-  AreaBySurfaceKind area;  // summed over patches
+  AreaBySurfaceKind area;      // summed over patches
+  double party_wall_m2 = 0.0;  // hidden where buildings touch (mesh/shared_walls.h), both sides
+  scene::Georeference georeference;
 };
 
 SceneSummary summarize(const scene::Scene& scene, const mesh::Mesh& mesh);
 
 // {"name":..., "buildings":N, "faces":N, "patches":N, "triangles":N, "sensors":N,
-//  "area_m2":{"wall":A, "roof":A, "ground":A, "free":A}}
+//  "area_m2":{"wall":A, "roof":A, "ground":A, "free":A}, "party_wall_m2":A,
+//  "crs":"EPSG:7415", "origin_m":[x, y, z]}
 std::string summary_json(const SceneSummary& summary);
 // Aligned lines for people.
 std::string summary_text(const SceneSummary& summary);

@@ -1,4 +1,5 @@
-# The scene module: scene sources through one importer seam (scene XML, QUIC QU_buildings.inp)
+# The scene module: scene sources through one importer seam (scene XML, QUIC QU_buildings.inp,
+# CityJSON)
 # -> a located description -> Scene.
 urbanray_module(scene
   SOURCES
@@ -21,6 +22,14 @@ urbanray_module(scene
     scene_description_reader.cpp
     scene_loader.cpp
     weather_builder.cpp
+    city_model.cpp
+    city_hull.cpp
+    cityjson_reader.cpp
+    city_buildings.cpp
+    city_description.cpp
+    cityjson_scene_importer.cpp
+    local_origin.cpp
+    geographic_position.cpp
   PUBLIC_DEPS urbanray::core urbanray::materials urbanray::sky
-  PRIVATE_DEPS pugixml::pugixml
+  PRIVATE_DEPS pugixml::pugixml nlohmann_json::nlohmann_json GDAL::GDAL PROJ::proj
 )

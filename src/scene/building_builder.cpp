@@ -1,10 +1,12 @@
 #include "scene/building_builder.h"
 
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "core/input_error.h"
+#include "core/planar_region.h"
 #include "scene/footprint.h"
 #include "scene/material_lookup.h"
 
@@ -85,7 +87,27 @@ Building build_building(const BuildingDescription& description) {
     building.footprint_m =
         normalised_footprint(points, description.footprint->where, description.footprint->label);
     building.roof_u_axis_deg = 0;
+    // Courtyards: each a simple ring, stored clockwise, and together with the footprint a
+    // valid polygon with holes (inside it, touching neither it nor each other).
+    for (const PointListDescription<Vec2>& hole : description.holes) {
+      std::vector<Vec2> hole_points;
+      for (const auto& point : hole.points) hole_points.push_back(point.value);
+      std::vector<Vec2> ring = normalised_footprint(hole_points, hole.where, hole.label);
+      std::reverse(ring.begin(), ring.end());
+      building.footprint_holes_m.push_back(std::move(ring));
+    }
+    if (!building.footprint_holes_m.empty() &&
+        !is_valid_polygon({building.footprint_m, building.footprint_holes_m})) {
+      throw InputError(description.holes.front().where,
+                       description.label +
+                           ": its <hole> rings must lie inside the <footprint> without touching "
+                           "it or each other");
+    }
     return building;
+  }
+  if (!description.holes.empty()) {
+    throw InputError(description.holes.front().where,
+                     description.label + ": <hole> needs a <footprint> to be a hole in");
   }
   if (given.empty()) {
     throw InputError(description.where, description.label +

@@ -1,15 +1,21 @@
 #include "scene/scene_builder.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
 
 #include "core/input_error.h"
+#include "core/number_format.h"
 #include "materials/building_type_registry.h"
 #include "scene/building_builder.h"
 #include "scene/city_builder.h"
+#include "scene/city_buildings.h"
 #include "scene/footprint.h"
+#include "scene/geographic_position.h"
+#include "scene/local_origin.h"
 #include "scene/material_lookup.h"
 #include "scene/number_parsing.h"
 #include "scene/planar_polygon.h"
@@ -293,6 +299,54 @@ std::vector<Sensor> build_sensors(const std::vector<SensorDescription>& descript
   return sensors;
 }
 
+// The buildings of every <city> (ids after the file's own), and a ground around them when
+// the file gives none; the models' CRS, which must agree.
+void add_city_buildings(const SceneDescription& description, Scene& scene) {
+  if (!description.buildings || description.buildings->cities.empty()) return;
+  int next_id = 1;
+  for (const Building& building : scene.buildings) next_id = std::max(next_id, building.id + 1);
+  const CityModelDescription* crs_source = nullptr;
+  for (const CityModelDescription& city : description.buildings->cities) {
+    std::vector<Building> buildings = city_buildings(city, next_id);
+    next_id += static_cast<int>(buildings.size());
+    for (Building& building : buildings) scene.buildings.push_back(std::move(building));
+    if (city.model.crs.empty()) continue;
+    if (crs_source != nullptr && crs_source->model.crs != city.model.crs) {
+      throw InputError(city.where, city.label + ": the model is in " + city.model.crs + " but " +
+                                       crs_source->label + " is in " + crs_source->model.crs +
+                                       "; give models in one coordinate reference system");
+    }
+    crs_source = &city;
+    scene.georeference.crs = city.model.crs;
+  }
+  if (!scene.ground) {
+    scene.ground = ground_around(scene.buildings, description.buildings->cities.front().where);
+  }
+}
+
+// <location> from the data: the local origin's latitude and longitude by PROJ, the UTC
+// offset the longitude's time zone would have (15 degrees an hour).
+void locate_from_crs(Scene& scene, std::vector<std::string>* warnings) {
+  std::string error;
+  const std::optional<GeographicPosition> position =
+      geographic_position(scene.georeference.crs, scene.georeference.origin_m, error);
+  if (!position) {
+    if (warnings) warnings->push_back(scene.source_path.string() + ": no <location>, and " + error);
+    return;
+  }
+  scene.location.latitude_deg = position->latitude_deg;
+  scene.location.longitude_deg = position->longitude_deg;
+  scene.location.utc_offset_h = std::round(position->longitude_deg / 15.0);
+  if (warnings) {
+    warnings->push_back(
+        scene.source_path.string() + ": no <location>: the site is the model's origin, " +
+        format_number(position->latitude_deg) + " N " + format_number(position->longitude_deg) +
+        " E (" + scene.georeference.crs + "), UTC" + (scene.location.utc_offset_h < 0 ? "" : "+") +
+        format_number(scene.location.utc_offset_h) +
+        " from its longitude; give <location> to set them");
+  }
+}
+
 }  // namespace
 
 Scene build_scene(const SceneDescription& description, std::vector<std::string>* warnings,
@@ -310,6 +364,7 @@ Scene build_scene(const SceneDescription& description, std::vector<std::string>*
   }
   if (description.ground) scene.ground = build_ground(*description.ground);
   scene.buildings = build_buildings(description);
+  add_city_buildings(description, scene);
   if (uses_building_types(description)) {
     assign_building_types(
         description, building_types ? *building_types : materials::BuildingTypeRegistry::standard(),
@@ -318,6 +373,10 @@ Scene build_scene(const SceneDescription& description, std::vector<std::string>*
   scene.surfaces = build_surfaces(description.surfaces);
   scene.sensors = build_sensors(description.sensors, scene.buildings);
   scene.cameras = build_cameras(description.cameras);
+  move_to_local_origin(scene, local_origin(scene));
+  if (!description.location && !scene.georeference.crs.empty()) {
+    locate_from_crs(scene, warnings);
+  }
   return scene;
 }
 

@@ -13,6 +13,7 @@
 #include "core/file_location.h"
 #include "core/vec.h"
 #include "core/xml_value.h"
+#include "scene/city_model.h"
 
 namespace urbanray::scene {
 
@@ -67,6 +68,17 @@ struct BuildingDescription {
   std::optional<Located<std::string>> material, roof_material;
   std::optional<Located<std::string>> type;  // a building type's name
   std::optional<PointListDescription<Vec2>> footprint;
+  std::vector<PointListDescription<Vec2>> holes;  // <hole> children: courtyards
+};
+
+// <city file="delft.json" lod="2" material="..." roof_material="..."/> inside
+// <buildings>: a city model's buildings. The importer reads the file into `model`.
+struct CityModelDescription {
+  FileLocation where;
+  std::string label;  // `<city file="delft.json">`, or the model's path when given alone
+  Located<std::string> file;
+  std::optional<Located<std::string>> lod, material, roof_material;
+  CityModel model;
 };
 
 struct BuildingsDescription {
@@ -75,6 +87,7 @@ struct BuildingsDescription {
   // into `buildings` (after the file's own) by the scene XML importer (quic_description.h).
   std::optional<Located<std::string>> quic;
   std::vector<BuildingDescription> buildings;
+  std::vector<CityModelDescription> cities;
 };
 
 struct SurfaceDescription {

@@ -168,12 +168,18 @@ BuildingDescription read_building(const XmlFile& source, pugi::xml_node node) {
   building.roof_material = reader.optional_attribute<std::string>("roof_material");
   building.type = reader.optional_attribute<std::string>("genre");
   const auto footprint = reader.optional_child("footprint");
+  const auto holes = reader.children("hole");
   reader.finish();
   building.label = xml_attribute_label("building", "id", building.id.text);
   if (footprint) {
     XmlElementReader footprint_reader(source, *footprint);
     building.footprint = read_point_list<Vec2, 2>(source, footprint_reader);
     building.footprint->label = "<footprint>";
+  }
+  for (const pugi::xml_node hole : holes) {
+    XmlElementReader hole_reader(source, hole);
+    building.holes.push_back(read_point_list<Vec2, 2>(source, hole_reader));
+    building.holes.back().label = "<hole>";
   }
   return building;
 }
@@ -184,9 +190,22 @@ BuildingsDescription read_buildings(const XmlFile& source, pugi::xml_node node) 
   buildings.where = reader.location();
   buildings.quic = reader.optional_attribute<std::string>("quic");
   const auto children = reader.children("building");
+  const auto cities = reader.children("city");
   reader.finish();
   for (const pugi::xml_node child : children) {
     buildings.buildings.push_back(read_building(source, child));
+  }
+  for (const pugi::xml_node city : cities) {
+    XmlElementReader city_reader(source, city);
+    CityModelDescription model;
+    model.where = city_reader.location();
+    model.file = city_reader.required_attribute<std::string>("file");
+    model.lod = city_reader.optional_attribute<std::string>("lod");
+    model.material = city_reader.optional_attribute<std::string>("material");
+    model.roof_material = city_reader.optional_attribute<std::string>("roof_material");
+    city_reader.finish();
+    model.label = xml_attribute_label("city", "file", model.file.text);
+    buildings.cities.push_back(std::move(model));
   }
   return buildings;
 }

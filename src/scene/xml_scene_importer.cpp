@@ -2,6 +2,7 @@
 // text: parse (core/xml_file.h), describe (scene_description_reader.h), and read the QUIC
 // buildings file a <buildings quic="..."> names into the description (quic_description.h).
 #include "core/xml_file.h"
+#include "scene/city_description.h"
 #include "scene/input_kind.h"
 #include "scene/quic_description.h"
 #include "scene/scene_description_reader.h"
@@ -27,6 +28,7 @@ class XmlSceneImporter final : public SceneImporter {
     const XmlFile source(input.path, input.text);
     SceneDescription description = read_scene_description(source);
     append_quic_buildings(description, warnings);
+    append_city_models(description, warnings);
     return description;
   }
 };

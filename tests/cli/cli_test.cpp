@@ -150,13 +150,13 @@ TEST_F(Cli, ImportQuicWritesALoadableScene) {
 }
 
 TEST_F(Cli, AFileNoImporterReadsExitsWithTwoSayingWhatItLooksLike) {
-  const auto model = dir_ / "city.json";
-  std::ofstream(model) << "{\"CityObjects\": {}, \"type\": \"CityJSON\", \"version\": \"2.0\"}\n";
+  const auto model = dir_ / "streets.geojson";
+  std::ofstream(model) << "{\"type\": \"FeatureCollection\", \"features\": []}\n";
   const auto out = dir_ / "results";
   const auto result = run_urbanray("run " + model.string() + " --out " + out.string());
   EXPECT_EQ(result.exit_code, 2);
   EXPECT_NE(result.output.find(model.string() + ":1:1: not a scene urbanray can read: the file "
-                                                "looks like a CityJSON city model"),
+                                                "looks like a GeoJSON file"),
             std::string::npos)
       << result.output;
   EXPECT_NE(result.output.find("urbanray scene XML"), std::string::npos) << result.output;

@@ -12,4 +12,6 @@ urbanray_test(urbanray_scene_tests
     scene_test_support.cpp
     scene_weather_test.cpp
     scene_importer_test.cpp
-  DEPS urbanray::scene)
+    cityjson_test.cpp
+    city_data_test.cpp
+  DEPS urbanray::scene urbanray::mesh urbanray_test_support)

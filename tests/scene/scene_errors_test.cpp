@@ -57,7 +57,7 @@ TEST(SceneErrors, UnknownElement) {
       "ground, buildings, buildingList, cityConfiguration, surfaces, sensors, "
       "cameras"));
   EXPECT_TRUE(scene_fails(scene_with("  <buildings>\n    <box/>\n  </buildings>\n"), 3, 5,
-                          "<box>: unknown element in <buildings>; valid: building"));
+                          "<box>: unknown element in <buildings>; valid: building, city"));
   EXPECT_TRUE(
       scene_fails(scene_with("  <location><x/></location>\n"), 2, 13,
                   "<x>: unknown element in <location>; <location> takes no child elements"));

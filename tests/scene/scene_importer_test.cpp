@@ -37,14 +37,21 @@ std::string refusal(const std::string& name, const std::string& text) {
 const std::string kReadable =
     "; urbanray reads urbanray scene XML: a <scene version=\"1\"> XML file "
     "(docs/scene-format.md); QUIC project: a QU_buildings.inp (QUIC 5.92, 6.01, 6.1; its "
-    "first line \"!QUIC <version>\")";
+    "first line \"!QUIC <version>\"); CityJSON: a CityJSON 1.0, 1.1 or 2.0 model or a "
+    "CityJSONSeq, also zipped (Building and BuildingPart, any LoD)";
 
-TEST(SceneImporter, ACityJsonModelIsNamedAsOneWithTheImportersThereAre) {
+TEST(SceneImporter, AGeoJsonFileIsNamedAsOneWithTheImportersThereAre) {
+  EXPECT_EQ(refusal("streets.geojson", "{\"type\": \"FeatureCollection\", \"features\": []}"),
+            "streets.geojson:1:1: not a scene urbanray can read: the file looks like a GeoJSON "
+            "file (JSON with \"type\": \"FeatureCollection\")" +
+                kReadable);
+}
+
+TEST(SceneImporter, ACityJsonModelWithoutVerticesSaysWhatItLacks) {
   EXPECT_EQ(
       refusal("delft.json", "{\"type\": \"CityJSON\", \"version\": \"2.0\", \"CityObjects\": {}}"),
-      "delft.json:1:1: not a scene urbanray can read: the file looks like a CityJSON city "
-      "model (JSON with \"type\": \"CityJSON\")" +
-          kReadable);
+      "delft.json:1:1: not a CityJSON model: it has no \"vertices\" (a CityJSON file has "
+      "\"type\", \"version\", \"CityObjects\" and \"vertices\")");
 }
 
 TEST(SceneImporter, OtherFormatsAreNamedByTheirFirstBytes) {
@@ -126,7 +133,7 @@ TEST(SceneImporter, AQuicProjectsErrorsNameTheQuicFileAndBuilding) {
       << message;
 }
 
-TEST(SceneImporter, TheThirdPartyCityModelsAndRastersAreNamedForWhatTheyAre) {
+TEST(SceneImporter, TheThirdPartyModelsUrbanrayDoesNotReadAreNamedForWhatTheyAre) {
   UR_REQUIRE_THIRD_PARTY_DATA(delft, "city/delft.json");
   UR_REQUIRE_THIRD_PARTY_DATA(berlin, "city/berlin_open_data_sample_data.citygml");
   UR_REQUIRE_THIRD_PARTY_DATA(dsm, "measurements/gothenburg/gustav_adolfs/DSM_GA.tif");
@@ -138,10 +145,7 @@ TEST(SceneImporter, TheThirdPartyCityModelsAndRastersAreNamedForWhatTheyAre) {
     }
     return std::string("(loaded)");
   };
-  EXPECT_NE(refused(delft).find(":1:1: not a scene urbanray can read: the file looks like a "
-                                "CityJSON city model"),
-            std::string::npos)
-      << refused(delft);
+  EXPECT_EQ(refused(delft), "(loaded)");  // CityJSON is read (cityjson_test.cpp)
   EXPECT_NE(refused(berlin).find("the file looks like a CityGML city model"), std::string::npos)
       << refused(berlin);
   EXPECT_NE(refused(dsm).find("the file looks like a TIFF image"), std::string::npos)

@@ -1,0 +1,132 @@
+#include "scene/city_buildings.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "core/check.h"
+#include "scene/footprint.h"
+#include "scene/material_lookup.h"
+
+namespace urbanray::scene {
+namespace {
+
+// The footprint <cityConfiguration> and sensor checks use: the outline, seen from above, of
+// the building's largest floor, counter-clockwise; its bounding rectangle when it has no
+// floor whose outline is simple.
+std::vector<Vec2> footprint_of(const std::vector<HullPolygon>& hull) {
+  std::vector<Vec2> best;
+  double best_area = 0.0;
+  Vec2 lo{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  Vec2 hi{-lo.x, -lo.y};
+  for (const HullPolygon& polygon : hull) {
+    for (const Vec3& p : polygon.outer_m) {
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
+      hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    }
+    if (polygon.kind != HullSurfaceKind::floor) continue;
+    std::vector<Vec2> ring;
+    for (const Vec3& p : polygon.outer_m) ring.push_back({p.x, p.y});
+    ring = without_repeated_points(ring);
+    const double area = std::abs(signed_area(ring));
+    if (ring.size() < 3 || area <= best_area || find_edge_contact(ring)) continue;
+    if (signed_area(ring) < 0) std::reverse(ring.begin(), ring.end());
+    best = std::move(ring);
+    best_area = area;
+  }
+  if (!best.empty()) return best;
+  return {{lo.x, lo.y}, {hi.x, lo.y}, {hi.x, hi.y}, {lo.x, hi.y}};
+}
+
+}  // namespace
+
+std::vector<Building> city_buildings(const CityModelDescription& city, int first_id) {
+  const CityModel& model = city.model;
+  const materials::MaterialCatalog& catalog = materials::MaterialCatalog::builtin();
+  const materials::MaterialId wall = lookup_material(city.material, catalog.default_wall());
+  const materials::MaterialId roof = lookup_material(city.roof_material, catalog.default_roof());
+
+  // Step 1: the lowest point of each whole building (a part counts with its parent).
+  auto group_of = [](const ModelBuilding& b) {
+    return b.parent_id.empty() ? b.attributes.source_id : b.parent_id;
+  };
+  std::map<std::string, double> lowest_m;
+  for (const ModelBuilding& b : model.buildings) {
+    double low = std::numeric_limits<double>::infinity();
+    for (const HullPolygon& polygon : b.hull) {
+      for (const Vec3& p : polygon.outer_m) low = std::min(low, p.z);
+    }
+    auto [it, inserted] = lowest_m.emplace(group_of(b), low);
+    if (!inserted) it->second = std::min(it->second, low);
+  }
+
+  // Step 2: each building in input coordinates (reference + point), set on the ground.
+  std::vector<Building> buildings;
+  buildings.reserve(model.buildings.size());
+  int id = first_id;
+  for (const ModelBuilding& b : model.buildings) {
+    const Vec3 shift{model.reference_m.x, model.reference_m.y, -lowest_m.at(group_of(b))};
+    Building building;
+    building.id = id++;
+    building.where = city.where;
+    building.attributes = b.attributes;
+    building.wall_material = wall;
+    building.roof_material = roof;
+    double top_m = 0.0;
+    for (const HullPolygon& polygon : b.hull) {
+      HullPolygon placed = polygon;
+      for (Vec3& p : placed.outer_m) {
+        p = p + shift;
+        top_m = std::max(top_m, p.z);
+      }
+      for (auto& hole : placed.holes_m) {
+        for (Vec3& p : hole) p = p + shift;
+      }
+      building.hull.push_back(std::move(placed));
+    }
+    // The part's own base: where its lowest point is, above its building's lowest.
+    double base_m = std::numeric_limits<double>::infinity();
+    for (const HullPolygon& polygon : building.hull) {
+      for (const Vec3& p : polygon.outer_m) base_m = std::min(base_m, p.z);
+    }
+    building.base_height_m = base_m < 1e-9 ? 0.0 : base_m;
+    building.height_m = top_m - building.base_height_m;
+    UR_CHECK_GT(building.height_m, 0.0, "a cleaned hull has area, so extent in height");
+    building.footprint_m = footprint_of(building.hull);
+    buildings.push_back(std::move(building));
+  }
+  return buildings;
+}
+
+Ground ground_around(const std::vector<Building>& buildings, const FileLocation& where) {
+  Ground ground;
+  ground.where = where;
+  ground.material = materials::MaterialCatalog::builtin().default_ground();
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  double margin_m = 0.0;
+  for (const Building& building : buildings) {
+    for (const Vec2& p : building.footprint_m) {
+      x0 = std::min(x0, p.x);
+      y0 = std::min(y0, p.y);
+      x1 = std::max(x1, p.x);
+      y1 = std::max(y1, p.y);
+    }
+    for (const HullPolygon& polygon : building.hull) {
+      for (const Vec3& p : polygon.outer_m) {
+        x0 = std::min(x0, p.x);
+        y0 = std::min(y0, p.y);
+        x1 = std::max(x1, p.x);
+        y1 = std::max(y1, p.y);
+      }
+    }
+    margin_m = std::max(margin_m, building.top_m());
+  }
+  ground.x0_m = x0 - margin_m;
+  ground.y0_m = y0 - margin_m;
+  ground.x1_m = x1 + margin_m;
+  ground.y1_m = y1 + margin_m;
+  return ground;
+}
+
+}  // namespace urbanray::scene

@@ -1,0 +1,23 @@
+// A city model's buildings as scene buildings: each hull in the input's coordinates, set on
+// the flat ground, with the footprint, base and height <cityConfiguration> rules and sensor
+// checks read.
+#pragma once
+
+#include <vector>
+
+#include "scene/scene.h"
+#include "scene/scene_description.h"
+
+namespace urbanray::scene {
+
+// The buildings of a <city> (or of a model given alone), with ids first_id, first_id + 1, ...
+// in model order. On the flat ground every building - a whole building with all its parts -
+// is moved down or up so that its lowest point is at z = 0: a model's heights are above sea
+// level, and the ground here is one plane. Throws InputError for unknown materials.
+std::vector<Building> city_buildings(const CityModelDescription& city, int first_id);
+
+// The ground a model given without a <ground> stands on: the buildings' bounding box with
+// a margin of the tallest building's height on every side, at z = 0.
+Ground ground_around(const std::vector<Building>& buildings, const FileLocation& where);
+
+}  // namespace urbanray::scene

@@ -1,0 +1,36 @@
+#include "scene/city_model.h"
+
+namespace urbanray::scene {
+namespace {
+
+std::string named(const std::vector<std::string>& ids, std::size_t count) {
+  std::string text;
+  for (const std::string& id : ids) text += (text.empty() ? "" : ", ") + id;
+  if (count > ids.size()) text += ", ...";
+  return text;
+}
+
+}  // namespace
+
+std::vector<std::string> repair_warnings(const CityModel& model) {
+  const CityRepairs& r = model.repairs;
+  std::vector<std::string> warnings;
+  auto add = [&](std::size_t count, const std::string& what, const std::vector<std::string>& ids) {
+    if (count == 0) return;
+    std::string line = model.path + ": " + std::to_string(count) + " " + what;
+    if (!ids.empty()) line += " (in " + named(ids, count) + ")";
+    warnings.push_back(std::move(line));
+  };
+  add(r.degenerate_polygons, "polygon(s) without area dropped", r.degenerate_ids);
+  add(r.triangulated_polygons, "polygon(s) farther than 2 cm off their plane cut into triangles",
+      r.triangulated_ids);
+  add(r.repaired_polygons, "self-touching or self-crossing polygon(s) made valid", r.repaired_ids);
+  add(r.reversed_solids, "solid(s) whose polygons faced inwards turned outwards", r.reversed_ids);
+  add(r.skipped_objects,
+      model.lod.empty() ? "building(s) without usable geometry left out"
+                        : "building(s) without usable LoD " + model.lod + " geometry left out",
+      r.skipped_ids);
+  return warnings;
+}
+
+}  // namespace urbanray::scene

@@ -1,0 +1,78 @@
+// The real city models (third-party data, README "Test data"): Delft (CityJSON 2.0, LoD1,
+// triangulated), a Rotterdam subset (LoD2 multisurfaces) and Den Haag (LoD2 solids with
+// BuildingParts, zipped). Each imports into valid faces in the local frame, with the object
+// counts the files have, and the touching buildings of Delft and Den Haag lose their party
+// walls.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "core/planar_region.h"
+#include "mesh/mesh.h"
+#include "scene/scene_loader.h"
+#include "support/third_party_data.h"
+
+namespace urbanray::scene {
+namespace {
+
+struct Imported {
+  Scene scene;
+  mesh::Mesh mesh;
+};
+
+Imported import(const std::filesystem::path& path) {
+  std::vector<std::string> warnings;
+  Imported imported{load_scene(path, warnings), {}};
+  imported.mesh = mesh::build_mesh(imported.scene);
+  const auto& walls = imported.mesh.shared_walls;
+  std::cout << path.filename().string() << ": " << imported.scene.buildings.size() << " buildings, "
+            << imported.mesh.faces.size() << " faces, " << imported.mesh.patches.size()
+            << " patches, party walls " << walls.hidden_area_m2 << " m2 hidden ("
+            << walls.face_pairs << " contacts, " << walls.faces_hidden << " faces hidden whole)\n";
+  return imported;
+}
+
+// Every face has area, lies near the local origin, and every building hull polygon is valid.
+void expect_sound(const Imported& imported, double extent_m) {
+  for (const mesh::Face& face : imported.mesh.faces) {
+    EXPECT_GT(face.area_m2, 0.0) << "face " << face.id;
+    EXPECT_LT(std::abs(face.frame.origin.x), extent_m) << "face " << face.id;
+    EXPECT_LT(std::abs(face.frame.origin.y), extent_m) << "face " << face.id;
+  }
+  for (const Building& building : imported.scene.buildings) {
+    EXPECT_GT(building.height_m, 0.0) << building.attributes.source_id;
+    EXPECT_FALSE(building.hull.empty()) << building.attributes.source_id;
+  }
+}
+
+TEST(CityData, DelftImportsItsBuildingsAndCutsItsPartyWalls) {
+  UR_REQUIRE_THIRD_PARTY_DATA(path, "city/delft.json");
+  const Imported delft = import(path);
+  EXPECT_EQ(delft.scene.buildings.size(), 160u);
+  EXPECT_EQ(delft.scene.georeference.crs, "EPSG:7415");
+  EXPECT_NEAR(delft.scene.location.latitude_deg, 52.01, 0.02);
+  expect_sound(delft, 2000.0);
+  // The 5,563 triangles merge into a few planar faces per building.
+  EXPECT_LT(delft.mesh.faces.size(), 1500u);
+  EXPECT_GT(delft.mesh.shared_walls.hidden_area_m2, 1000.0);
+}
+
+TEST(CityData, RotterdamLod2MultiSurfacesImport) {
+  UR_REQUIRE_THIRD_PARTY_DATA(path, "city/rotterdam_subset.json");
+  const Imported rotterdam = import(path);
+  EXPECT_EQ(rotterdam.scene.buildings.size(), 16u);
+  expect_sound(rotterdam, 2000.0);
+}
+
+TEST(CityData, DenHaagBuildingPartsImportFromTheZip) {
+  UR_REQUIRE_THIRD_PARTY_DATA(path, "city/DenHaag_01.city.json.zip");
+  const Imported den_haag = import(path);
+  // 844 buildings: 337 with geometry of their own, the others as their 1,653 parts.
+  EXPECT_EQ(den_haag.scene.buildings.size(), 337u + 1653u);
+  expect_sound(den_haag, 5000.0);
+  EXPECT_GT(den_haag.mesh.shared_walls.hidden_area_m2, 10000.0);
+}
+
+}  // namespace
+}  // namespace urbanray::scene
