@@ -13,8 +13,10 @@ packages=(
   libgtest-dev libbenchmark-dev
   libpng-dev
   # city models: GEOS for polygon booleans (party walls, merged faces, repairs); GDAL for
-  # zipped models and rasters
+  # zipped models and rasters; PROJ for their latitude and longitude
   libgeos-dev libgdal-dev libproj-dev
+  # CityGML and OBJ models
+  libcitygml-dev libtinyobjloader-dev
   # urbanray view: GLFW windows with OpenGL (Mesa's software renderer where there is no GPU),
   # and a virtual X display for running it headless (xvfb-run, as the tests do)
   libglfw3-dev libgl-dev libgl1-mesa-dri xvfb xauth

@@ -197,8 +197,9 @@ void add_hull_faces(const scene::Scene& scene, const scene::Building& building,
     face.kind =
         polygon.kind == scene::HullSurfaceKind::roof ? SurfaceKind::roof : SurfaceKind::wall;
     face.building_id = building.id;
-    face.material = polygon.kind == scene::HullSurfaceKind::roof ? building.roof_material
-                                                                 : building.wall_material;
+    face.material = polygon.material.value_or(polygon.kind == scene::HullSurfaceKind::roof
+                                                  ? building.roof_material
+                                                  : building.wall_material);
     face.frame = plane->frame;
     face.extent_m = plane->extent_m;
     face.area_m2 = plane->area_m2;

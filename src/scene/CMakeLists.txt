@@ -28,8 +28,12 @@ urbanray_module(scene
     city_buildings.cpp
     city_description.cpp
     cityjson_scene_importer.cpp
+    citygml_reader.cpp
+    citygml_scene_importer.cpp
+    obj_reader.cpp
+    obj_scene_importer.cpp
     local_origin.cpp
     geographic_position.cpp
   PUBLIC_DEPS urbanray::core urbanray::materials urbanray::sky
-  PRIVATE_DEPS pugixml::pugixml nlohmann_json::nlohmann_json GDAL::GDAL PROJ::proj
+  PRIVATE_DEPS pugixml::pugixml nlohmann_json::nlohmann_json GDAL::GDAL PROJ::proj citygml::citygml tinyobjloader::tinyobjloader_double
 )

@@ -41,11 +41,17 @@ std::vector<Vec2> footprint_of(const std::vector<HullPolygon>& hull) {
 
 }  // namespace
 
-std::vector<Building> city_buildings(const CityModelDescription& city, int first_id) {
+std::vector<Building> city_buildings(const CityModelDescription& city, int first_id,
+                                     std::vector<std::string>* warnings) {
   const CityModel& model = city.model;
   const materials::MaterialCatalog& catalog = materials::MaterialCatalog::builtin();
   const materials::MaterialId wall = lookup_material(city.material, catalog.default_wall());
   const materials::MaterialId roof = lookup_material(city.roof_material, catalog.default_roof());
+  std::map<std::string, materials::MaterialId> mapped;
+  for (const auto& entry : city.materials) {
+    mapped[entry.model_name.value] = lookup_material(entry.material, wall);
+  }
+  std::map<std::string, std::size_t> unmapped;  // model material -> polygons
 
   // Step 1: the lowest point of each whole building (a part counts with its parent).
   auto group_of = [](const ModelBuilding& b) {
@@ -76,6 +82,11 @@ std::vector<Building> city_buildings(const CityModelDescription& city, int first
     double top_m = 0.0;
     for (const HullPolygon& polygon : b.hull) {
       HullPolygon placed = polygon;
+      if (const auto it = mapped.find(polygon.source_material); it != mapped.end()) {
+        placed.material = it->second;
+      } else if (!polygon.source_material.empty()) {
+        ++unmapped[polygon.source_material];
+      }
       for (Vec3& p : placed.outer_m) {
         p = p + shift;
         top_m = std::max(top_m, p.z);
@@ -95,6 +106,16 @@ std::vector<Building> city_buildings(const CityModelDescription& city, int first
     UR_CHECK_GT(building.height_m, 0.0, "a cleaned hull has area, so extent in height");
     building.footprint_m = footprint_of(building.hull);
     buildings.push_back(std::move(building));
+  }
+  if (!unmapped.empty() && warnings) {
+    std::string names;
+    for (const auto& [name, count] : unmapped) {
+      names += (names.empty() ? "" : ", ") + name + " (" + std::to_string(count) + ")";
+    }
+    warnings->push_back(city.where.to_string() + ": " + city.label +
+                        ": model materials without a <material obj=... is=...> in the scene "
+                        "take the wall and roof materials: " +
+                        names);
   }
   return buildings;
 }

@@ -3,6 +3,7 @@
 // checks read.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "scene/scene.h"
@@ -13,8 +14,11 @@ namespace urbanray::scene {
 // The buildings of a <city> (or of a model given alone), with ids first_id, first_id + 1, ...
 // in model order. On the flat ground every building - a whole building with all its parts -
 // is moved down or up so that its lowest point is at z = 0: a model's heights are above sea
-// level, and the ground here is one plane. Throws InputError for unknown materials.
-std::vector<Building> city_buildings(const CityModelDescription& city, int first_id);
+// level, and the ground here is one plane. A polygon whose model material is mapped by a
+// <material obj=... is=...> gets that material; model materials without one are listed in a
+// warning. Throws InputError for unknown materials.
+std::vector<Building> city_buildings(const CityModelDescription& city, int first_id,
+                                     std::vector<std::string>* warnings);
 
 // The ground a model given without a <ground> stands on: the buildings' bounding box with
 // a margin of the tallest building's height on every side, at z = 0.

@@ -6,9 +6,16 @@
 #include <vector>
 
 #include "scene/city_model.h"
+#include "scene/cityjson_reader.h"
 #include "scene/scene_description.h"
 
 namespace urbanray::scene {
+
+// The model in `bytes` (a file's content) by its format: CityJSON or CityJSONSeq (also
+// zipped), CityGML, OBJ. InputError at path:1:1 "not a city model urbanray reads: ..."
+// otherwise.
+CityModel read_city_model(const std::string& path, const std::string& bytes,
+                          const CityModelOptions& options, std::vector<std::string>& warnings);
 
 // Reads the model each <buildings><city file="..."> names (relative to the scene file) into
 // its description. InputError at the <city> element when the file is missing or is not a

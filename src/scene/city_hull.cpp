@@ -49,10 +49,11 @@ std::vector<Vec3> to_world(const PlaneFrame& frame, const std::vector<Vec2>& rin
   return out;
 }
 
-HullPolygon hull_polygon(HullSurfaceKind kind, const PlaneFrame& frame,
+HullPolygon hull_polygon(HullSurfaceKind kind, const std::string& material, const PlaneFrame& frame,
                          const PolygonWithHoles& polygon) {
   HullPolygon out;
   out.kind = kind;
+  out.source_material = material;
   out.outer_m = to_world(frame, polygon.outer);
   for (const auto& hole : polygon.holes) out.holes_m.push_back(to_world(frame, hole));
   return out;
@@ -61,6 +62,7 @@ HullPolygon hull_polygon(HullSurfaceKind kind, const PlaneFrame& frame,
 // A valid planar piece, in the frame of its plane, before merging.
 struct Piece {
   HullSurfaceKind kind;
+  std::string material;
   PlaneFrame frame;
   PolygonWithHoles polygon;  // in frame coordinates
   double area_m2 = 0.0;
@@ -118,7 +120,7 @@ void add_pieces(const RawPolygon& raw, const std::string& id, CityRepairs& repai
         const auto it = lifted.find({q.x, q.y});
         corners.push_back(it != lifted.end() ? it->second : frame.to_world(q));
       }
-      RawPolygon piece{{corners}, kind};
+      RawPolygon piece{{corners}, kind, raw.material_name};
       add_pieces(piece, id, repairs, pieces);
     }
     return;
@@ -131,7 +133,7 @@ void add_pieces(const RawPolygon& raw, const std::string& id, CityRepairs& repai
       std::reverse(flat.outer.begin(), flat.outer.end());
     }
     const double area = region_area_m2({flat});
-    pieces.push_back({kind, frame, std::move(flat), area});
+    pieces.push_back({kind, raw.material_name, frame, std::move(flat), area});
     return;
   }
   const PlanarRegion valid = made_valid(flat);
@@ -143,7 +145,7 @@ void add_pieces(const RawPolygon& raw, const std::string& id, CityRepairs& repai
   ++repairs.repaired_polygons;
   note_id(repairs.repaired_ids, id);
   for (const PolygonWithHoles& polygon : valid) {
-    pieces.push_back({kind, frame, polygon, region_area_m2({polygon})});
+    pieces.push_back({kind, raw.material_name, frame, polygon, region_area_m2({polygon})});
   }
 }
 
@@ -172,7 +174,9 @@ std::vector<HullPolygon> cleaned_hull(const std::vector<RawPolygon>& polygons,
     cluster[i] = static_cast<int>(clusters.size());
     clusters.push_back({i});
     for (std::size_t j = i + 1; j < pieces.size(); ++j) {
-      if (cluster[j] >= 0 || pieces[j].kind != pieces[i].kind) continue;
+      if (cluster[j] >= 0 || pieces[j].kind != pieces[i].kind ||
+          pieces[j].material != pieces[i].material)
+        continue;
       if (dot(pieces[j].frame.n, pieces[i].frame.n) < cos_merge) continue;
       if (std::abs(dot(pieces[j].frame.origin - pieces[i].frame.origin, pieces[i].frame.n)) >
           kPlaneTolerance_m)
@@ -186,7 +190,7 @@ std::vector<HullPolygon> cleaned_hull(const std::vector<RawPolygon>& polygons,
   for (const auto& members : clusters) {
     if (members.size() == 1) {
       const Piece& piece = pieces[members.front()];
-      hull.push_back(hull_polygon(piece.kind, piece.frame, piece.polygon));
+      hull.push_back(hull_polygon(piece.kind, piece.material, piece.frame, piece.polygon));
       continue;
     }
     const std::size_t largest = *std::max_element(
@@ -204,10 +208,45 @@ std::vector<HullPolygon> cleaned_hull(const std::vector<RawPolygon>& polygons,
     const PlanarRegion merged = region_union(in_frame);
     if (merged.size() < members.size()) repairs.merged_polygons += members.size() - merged.size();
     for (const PolygonWithHoles& polygon : merged) {
-      hull.push_back(hull_polygon(pieces[largest].kind, frame, polygon));
+      hull.push_back(hull_polygon(pieces[largest].kind, pieces[largest].material, frame, polygon));
     }
   }
   return hull;
+}
+
+void add_model_building(CityModel& model, BuildingAttributes attributes, std::string parent_id,
+                        std::vector<RawPolygon> polygons, bool closed) {
+  CityRepairs& repairs = model.repairs;
+  const std::string id = attributes.source_id;
+  // Six times the enclosed volume by the divergence theorem (fans of each outer ring):
+  // positive when the polygons face outwards.
+  if (closed) {
+    double volume = 0.0;
+    for (const RawPolygon& polygon : polygons) {
+      if (polygon.rings.empty()) continue;
+      const auto& ring = polygon.rings.front();
+      for (std::size_t i = 1; i + 1 < ring.size(); ++i) {
+        volume += dot(ring[0], cross(ring[i], ring[i + 1]));
+      }
+    }
+    if (volume < 0) {
+      ++repairs.reversed_solids;
+      note_id(repairs.reversed_ids, id);
+      for (RawPolygon& polygon : polygons) {
+        for (auto& ring : polygon.rings) std::reverse(ring.begin(), ring.end());
+      }
+    }
+  }
+  ModelBuilding building;
+  building.attributes = std::move(attributes);
+  building.parent_id = std::move(parent_id);
+  building.hull = cleaned_hull(polygons, id, repairs);
+  if (building.hull.empty()) {
+    ++repairs.skipped_objects;
+    note_id(repairs.skipped_ids, id);
+    return;
+  }
+  model.buildings.push_back(std::move(building));
 }
 
 }  // namespace urbanray::scene

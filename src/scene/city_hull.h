@@ -17,6 +17,7 @@ namespace urbanray::scene {
 struct RawPolygon {
   std::vector<std::vector<Vec3>> rings;
   std::optional<HullSurfaceKind> kind;  // none: classified by the normal
+  std::string material_name;            // as the model names it (OBJ usemtl); may be empty
 };
 
 // Tolerances, in metres: points within kPlaneTolerance_m of a polygon's plane are moved onto
@@ -34,5 +35,11 @@ HullSurfaceKind kind_by_normal(const Vec3& unit_normal);
 // origin (the caller subtracts a point of the model) so that rounding stays below microns.
 std::vector<HullPolygon> cleaned_hull(const std::vector<RawPolygon>& polygons,
                                       const std::string& id, CityRepairs& repairs);
+
+// Adds one object of a model: its polygons turned outwards when `closed` (a solid) and they
+// enclose a negative volume, cleaned; counted as skipped (repairs) when nothing is left.
+// attributes.source_id names it in the repairs.
+void add_model_building(CityModel& model, BuildingAttributes attributes, std::string parent_id,
+                        std::vector<RawPolygon> polygons, bool closed);
 
 }  // namespace urbanray::scene

@@ -271,44 +271,10 @@ class Reader {
   void read_building(const std::string& id, const json& object, const std::string& parent_id) {
     std::string lod;
     const json* geometry = chosen_geometry(object, lod);
-    if (geometry == nullptr) {
-      ++model_.repairs.skipped_objects;
-      if (model_.repairs.skipped_ids.size() < 5) model_.repairs.skipped_ids.push_back(id);
-      return;
-    }
     std::vector<RawPolygon> raw;
     bool solid = false;
-    read_geometry(id, *geometry, raw, solid);
-    if (solid && signed_volume(raw) < 0) {
-      ++model_.repairs.reversed_solids;
-      if (model_.repairs.reversed_ids.size() < 5) model_.repairs.reversed_ids.push_back(id);
-      for (RawPolygon& polygon : raw) {
-        for (auto& ring : polygon.rings) std::reverse(ring.begin(), ring.end());
-      }
-    }
-    ModelBuilding building;
-    building.attributes = attributes_of(id, object);
-    building.parent_id = parent_id;
-    building.hull = cleaned_hull(raw, id, model_.repairs);
-    if (building.hull.empty()) {
-      ++model_.repairs.skipped_objects;
-      if (model_.repairs.skipped_ids.size() < 5) model_.repairs.skipped_ids.push_back(id);
-      return;
-    }
-    model_.buildings.push_back(std::move(building));
-  }
-
-  // Six times the volume the polygons enclose, by the divergence theorem: positive when they
-  // face outwards.
-  static double signed_volume(const std::vector<RawPolygon>& polygons) {
-    double volume = 0.0;
-    for (const RawPolygon& polygon : polygons) {
-      const auto& ring = polygon.rings.front();
-      for (std::size_t i = 1; i + 1 < ring.size(); ++i) {
-        volume += dot(ring[0], cross(ring[i], ring[i + 1]));
-      }
-    }
-    return volume;
+    if (geometry != nullptr) read_geometry(id, *geometry, raw, solid);
+    add_model_building(model_, attributes_of(id, object), parent_id, std::move(raw), solid);
   }
 
   // A surface ([ring][vertex]) with its semantic value (index into `surfaces`, or null).

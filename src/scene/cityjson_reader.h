@@ -15,6 +15,9 @@ struct CityModelOptions {
   // The LoD to take ("1.2", "2"; "2" takes the highest 2.x a building has); empty: each
   // building's highest.
   std::string lod;
+  // OBJ only: 'z' (urbanray's, the default) or 'y' (Blender's default export), the axis that
+  // points up in the file.
+  char up_axis = 'z';
 };
 
 // The model's text: the file's bytes, or for a .zip the one CityJSON file inside it.

@@ -65,6 +65,10 @@ struct HullPolygon {
   HullSurfaceKind kind = HullSurfaceKind::wall;
   std::vector<Vec3> outer_m;
   std::vector<std::vector<Vec3>> holes_m;
+  std::string source_material;  // the model's name for its material (OBJ usemtl), or empty
+  // Its own material (the scene's map of source_material); none: the building's wall or roof
+  // material by kind.
+  std::optional<materials::MaterialId> material;
 };
 
 // What a city model says about a building beyond its shape; each is unset when the model

@@ -301,13 +301,14 @@ std::vector<Sensor> build_sensors(const std::vector<SensorDescription>& descript
 
 // The buildings of every <city> (ids after the file's own), and a ground around them when
 // the file gives none; the models' CRS, which must agree.
-void add_city_buildings(const SceneDescription& description, Scene& scene) {
+void add_city_buildings(const SceneDescription& description, Scene& scene,
+                        std::vector<std::string>* warnings) {
   if (!description.buildings || description.buildings->cities.empty()) return;
   int next_id = 1;
   for (const Building& building : scene.buildings) next_id = std::max(next_id, building.id + 1);
   const CityModelDescription* crs_source = nullptr;
   for (const CityModelDescription& city : description.buildings->cities) {
-    std::vector<Building> buildings = city_buildings(city, next_id);
+    std::vector<Building> buildings = city_buildings(city, next_id, warnings);
     next_id += static_cast<int>(buildings.size());
     for (Building& building : buildings) scene.buildings.push_back(std::move(building));
     if (city.model.crs.empty()) continue;
@@ -358,13 +359,12 @@ Scene build_scene(const SceneDescription& description, std::vector<std::string>*
   scene.location = build_location(description.location);
   scene.settings = build_settings(description.settings);
   scene.physics = build_physics(description.physics);
-  if (description.time) scene.period = build_period(*description.time, scene.location);
   if (description.weather) {
     scene.weather = build_weather(*description.weather, description.path);
   }
   if (description.ground) scene.ground = build_ground(*description.ground);
   scene.buildings = build_buildings(description);
-  add_city_buildings(description, scene);
+  add_city_buildings(description, scene, warnings);
   if (uses_building_types(description)) {
     assign_building_types(
         description, building_types ? *building_types : materials::BuildingTypeRegistry::standard(),
@@ -377,6 +377,8 @@ Scene build_scene(const SceneDescription& description, std::vector<std::string>*
   if (!description.location && !scene.georeference.crs.empty()) {
     locate_from_crs(scene, warnings);
   }
+  // The period's local times need the site's UTC offset, which may come from the data.
+  if (description.time) scene.period = build_period(*description.time, scene.location);
   return scene;
 }
 

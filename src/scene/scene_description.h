@@ -71,13 +71,19 @@ struct BuildingDescription {
   std::vector<PointListDescription<Vec2>> holes;  // <hole> children: courtyards
 };
 
-// <city file="delft.json" lod="2" material="..." roof_material="..."/> inside
+// <city file="delft.json" lod="2" material="..." roof_material="..." up="z"/> inside
 // <buildings>: a city model's buildings. The importer reads the file into `model`.
 struct CityModelDescription {
   FileLocation where;
   std::string label;  // `<city file="delft.json">`, or the model's path when given alone
   Located<std::string> file;
-  std::optional<Located<std::string>> lod, material, roof_material;
+  std::optional<Located<std::string>> lod, material, roof_material, up;
+  // <material obj="Glass_Blue" is="glass"/> children: the model's material names (OBJ usemtl)
+  // and the urbanray materials they are.
+  struct MaterialMapEntry {
+    Located<std::string> model_name, material;
+  };
+  std::vector<MaterialMapEntry> materials;
   CityModel model;
 };
 

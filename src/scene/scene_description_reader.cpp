@@ -203,7 +203,17 @@ BuildingsDescription read_buildings(const XmlFile& source, pugi::xml_node node) 
     model.lod = city_reader.optional_attribute<std::string>("lod");
     model.material = city_reader.optional_attribute<std::string>("material");
     model.roof_material = city_reader.optional_attribute<std::string>("roof_material");
+    model.up = city_reader.optional_attribute<std::string>("up");
+    const auto entries = city_reader.children("material");
     city_reader.finish();
+    for (const pugi::xml_node entry : entries) {
+      XmlElementReader entry_reader(source, entry);
+      CityModelDescription::MaterialMapEntry mapped;
+      mapped.model_name = entry_reader.required_attribute<std::string>("obj");
+      mapped.material = entry_reader.required_attribute<std::string>("is");
+      entry_reader.finish();
+      model.materials.push_back(std::move(mapped));
+    }
     model.label = xml_attribute_label("city", "file", model.file.text);
     buildings.cities.push_back(std::move(model));
   }

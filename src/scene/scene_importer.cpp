@@ -13,8 +13,9 @@ SceneInput read_scene_input(const std::filesystem::path& path, std::string_view 
 }
 
 std::span<const SceneImporter* const> scene_importers() {
-  static const std::array<const SceneImporter*, 3> importers = {
-      &xml_scene_importer(), &quic_scene_importer(), &cityjson_scene_importer()};
+  static const std::array<const SceneImporter*, 5> importers = {
+      &xml_scene_importer(), &quic_scene_importer(), &cityjson_scene_importer(),
+      &citygml_scene_importer(), &obj_scene_importer()};
   return importers;
 }
 

@@ -46,10 +46,13 @@ class SceneImporter {
                                     std::vector<std::string>& warnings) const = 0;
 };
 
-// The importers (xml_scene_importer.cpp, quic_scene_importer.cpp, cityjson_scene_importer.cpp).
+// The importers (xml_scene_importer.cpp, quic_scene_importer.cpp, cityjson_scene_importer.cpp,
+// citygml_scene_importer.cpp, obj_scene_importer.cpp).
 const SceneImporter& xml_scene_importer();       // scene files and XML text
 const SceneImporter& quic_scene_importer();      // a QUIC project's QU_buildings.inp
 const SceneImporter& cityjson_scene_importer();  // CityJSON, CityJSONSeq (cityjson_reader.h)
+const SceneImporter& citygml_scene_importer();   // CityGML (citygml_reader.h)
+const SceneImporter& obj_scene_importer();       // Wavefront OBJ (obj_reader.h)
 
 // Every importer, in the order they are asked.
 std::span<const SceneImporter* const> scene_importers();

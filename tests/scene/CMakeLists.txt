@@ -14,4 +14,7 @@ urbanray_test(urbanray_scene_tests
     scene_importer_test.cpp
     cityjson_test.cpp
     city_data_test.cpp
+    obj_test.cpp
   DEPS urbanray::scene urbanray::mesh urbanray_test_support)
+target_compile_definitions(urbanray_scene_tests PRIVATE
+  URBANRAY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

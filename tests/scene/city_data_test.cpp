@@ -10,6 +10,7 @@
 
 #include "core/planar_region.h"
 #include "mesh/mesh.h"
+#include "scene/footprint.h"
 #include "scene/scene_loader.h"
 #include "support/third_party_data.h"
 
@@ -72,6 +73,35 @@ TEST(CityData, DenHaagBuildingPartsImportFromTheZip) {
   EXPECT_EQ(den_haag.scene.buildings.size(), 337u + 1653u);
   expect_sound(den_haag, 5000.0);
   EXPECT_GT(den_haag.mesh.shared_walls.hidden_area_m2, 10000.0);
+}
+
+TEST(CityData, BerlinCityGmlImportsItsLod2Buildings) {
+  UR_REQUIRE_THIRD_PARTY_DATA(path, "city/berlin_open_data_sample_data.citygml");
+  const Imported berlin = import(path);
+  EXPECT_EQ(berlin.scene.buildings.size(), 61u);
+  EXPECT_EQ(berlin.scene.georeference.crs, "EPSG:25833");
+  EXPECT_NEAR(berlin.scene.location.latitude_deg, 52.51, 0.02);
+  EXPECT_NEAR(berlin.scene.location.longitude_deg, 13.39, 0.02);
+  expect_sound(berlin, 2000.0);
+  EXPECT_GT(berlin.mesh.shared_walls.hidden_area_m2, 1000.0);
+}
+
+TEST(CityData, TheFzkHausLod0FootprintIsExtrudedToItsRoofEdge) {
+  UR_REQUIRE_THIRD_PARTY_DATA(path, "city/FZK-Haus-LoD0-KIT-IAI-KHH-B36-V1.gml");
+  const Imported haus = import(path);
+  ASSERT_EQ(haus.scene.buildings.size(), 1u);
+  const Building& b = haus.scene.buildings[0];
+  // The FZK-Haus: a 12 x 10 m footprint; roof edge 6.52 m above it (its measuredHeight).
+  EXPECT_NEAR(b.height_m, 6.52, 1e-6);
+  EXPECT_NEAR(std::abs(signed_area(b.footprint_m)), 120.0, 1e-6);
+  EXPECT_EQ(b.attributes.year_of_construction, 2020);
+  EXPECT_EQ(b.attributes.storeys_above_ground, 2);
+  EXPECT_EQ(haus.scene.georeference.crs, "EPSG:25832");
+  double walls = 0;
+  for (const mesh::Face& face : haus.mesh.faces) {
+    if (face.kind == mesh::SurfaceKind::wall) walls += face.area_m2;
+  }
+  EXPECT_NEAR(walls, 44.0 * 6.52, 1e-6);
 }
 
 }  // namespace

@@ -231,6 +231,30 @@ TEST(CityJson, AnInwardFacingSolidIsTurnedWithAWarningNamingIt) {
   EXPECT_TRUE(named);
 }
 
+TEST(CityJson, TheBundledSmallCityHidesExactlyItsPartyWalls) {
+  // Three gable walls of 10 x 6 m plus a 10 x 3.5 m gable triangle shared by the terraced
+  // houses, and the tower's 14 x 14 m floor on its podium's roof: each on both sides.
+  std::vector<std::string> warnings;
+  const Scene scene = load_scene(URBANRAY_EXAMPLES_DIR "/small-city/scene.xml", warnings);
+  EXPECT_EQ(scene.buildings.size(), 7u);
+  EXPECT_EQ(scene.georeference.crs, "EPSG:3006");
+  EXPECT_EQ(scene.location.utc_offset_h, 1.0);  // 11.96 E
+  const mesh::Mesh mesh = mesh::build_mesh(scene);
+  EXPECT_NEAR(mesh.shared_walls.hidden_area_m2, 2 * (3 * (60.0 + 17.5) + 196.0), 1e-6);
+  // The courtyard block: its roof has the yard as a hole, 36^2 - 16^2 m2.
+  int block_id = -1;
+  for (const Building& b : scene.buildings) {
+    if (b.attributes.source_id == "courtyard-block") block_id = b.id;
+  }
+  double roof = 0;
+  for (const mesh::Face& face : mesh.faces) {
+    if (face.kind == mesh::SurfaceKind::roof && face.building_id == block_id) roof += face.area_m2;
+  }
+  EXPECT_NEAR(roof, 36.0 * 36.0 - 16.0 * 16.0, 1e-6);
+  // The period's local times use the UTC offset taken from the model's longitude.
+  ASSERT_TRUE(scene.period.has_value());
+}
+
 std::string error_of(const std::string& text) {
   std::vector<std::string> warnings;
   try {

@@ -38,7 +38,9 @@ const std::string kReadable =
     "; urbanray reads urbanray scene XML: a <scene version=\"1\"> XML file "
     "(docs/scene-format.md); QUIC project: a QU_buildings.inp (QUIC 5.92, 6.01, 6.1; its "
     "first line \"!QUIC <version>\"); CityJSON: a CityJSON 1.0, 1.1 or 2.0 model or a "
-    "CityJSONSeq, also zipped (Building and BuildingPart, any LoD)";
+    "CityJSONSeq, also zipped (Building and BuildingPart, any LoD); CityGML: a CityGML 1.0 or "
+    "2.0 model (Building and BuildingPart, LoD0 to LoD2, libcitygml); OBJ: a Wavefront OBJ "
+    "model, Z up, in metres (each object or group a building)";
 
 TEST(SceneImporter, AGeoJsonFileIsNamedAsOneWithTheImportersThereAre) {
   EXPECT_EQ(refusal("streets.geojson", "{\"type\": \"FeatureCollection\", \"features\": []}"),
@@ -73,11 +75,10 @@ TEST(SceneImporter, OtherFormatsAreNamedByTheirFirstBytes) {
             "scene");
 }
 
-TEST(SceneImporter, ACityGmlModelIsRefusedAndAnotherXmlRootGetsTheSceneReadersMessage) {
-  EXPECT_NE(refusal("berlin.gml", "<?xml version=\"1.0\"?>\n<CityModel/>\n")
-                .find("berlin.gml:1:1: not a scene urbanray can read: the file looks like a "
-                      "CityGML city model"),
-            std::string::npos);
+TEST(SceneImporter, ACityGmlModelIsReadByItsImporterAndAnotherXmlRootGetsTheSceneReaders) {
+  const SceneInput model{"berlin.gml", "<?xml version=\"1.0\"?>\n<CityModel/>\n"};
+  EXPECT_EQ(importer_for(model), &citygml_scene_importer());
+  EXPECT_EQ(refusal(model.path, model.text), "(loaded)");  // a model without buildings
   // An XML file of another root is still a scene file with a mistake in it.
   EXPECT_NE(refusal("s.xml", "<scenery version=\"1\" name=\"t\"/>\n").find("s.xml:1:1: <scenery"),
             std::string::npos)
@@ -145,9 +146,8 @@ TEST(SceneImporter, TheThirdPartyModelsUrbanrayDoesNotReadAreNamedForWhatTheyAre
     }
     return std::string("(loaded)");
   };
-  EXPECT_EQ(refused(delft), "(loaded)");  // CityJSON is read (cityjson_test.cpp)
-  EXPECT_NE(refused(berlin).find("the file looks like a CityGML city model"), std::string::npos)
-      << refused(berlin);
+  EXPECT_EQ(refused(delft), "(loaded)");   // CityJSON is read (cityjson_test.cpp)
+  EXPECT_EQ(refused(berlin), "(loaded)");  // CityGML is read (city_data_test.cpp)
   EXPECT_NE(refused(dsm).find("the file looks like a TIFF image"), std::string::npos)
       << refused(dsm);
 }
