@@ -247,4 +247,12 @@
            source="ISO 10456:2007 Table 3: gypsum plasterboard (900 kg/m3)"/>
   </material>
 
+
+  <!-- Open water (ponds, canals, harbour basins in land-cover rasters), still: conduction only,
+       so mixing, which in reality spreads heat deeper, is left out. -->
+  <material name="water" albedo="0.08" emissivity="0.97"
+            source="Oke (1987) Boundary Layer Climates, Table 1.1: water, albedo 0.03-0.10 at high sun (0.10-1.00 at low), emissivity 0.92-0.97">
+    <layer thickness_m="1.0" conductivity_W_mK="0.6" density_kg_m3="1000" specific_heat_J_kgK="4180"
+           source="Incropera, DeWitt, Bergman and Lavine (2007) Fundamentals of Heat and Mass Transfer, 6th ed., Table A.6: saturated water at 300 K, k = 0.613 W/(m K), c_p = 4179 J/(kg K)"/>
+  </material>
 </materials>

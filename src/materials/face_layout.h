@@ -11,7 +11,9 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
+#include <vector>
 
 #include "core/vec.h"
 #include "materials/building_type.h"
@@ -35,6 +37,18 @@ struct WindowRect {
   Vec2 max_m;
 };
 
+// Materials on a regular grid in face coordinates: a land-cover raster on the ground, one
+// material per cell. Points outside the grid are the layout's base material.
+struct MaterialGrid {
+  Vec2 origin_m;  // face coordinates of the grid's (min u, min v) corner
+  Vec2 cell_m;    // cell size along u and v, > 0
+  int columns = 0;
+  int rows = 0;                   // row 0 at min v
+  std::vector<MaterialId> cells;  // row-major, rows * columns
+
+  std::optional<MaterialId> at(Vec2 face_uv_m) const;
+};
+
 class FaceLayout {
  public:
   // A face of one material everywhere (roofs, the ground, walls of untyped buildings).
@@ -46,6 +60,9 @@ class FaceLayout {
   // the window map's colours keep their own materials.
   static FaceLayout windowed(const BuildingType& type, Vec2 face_extent_m,
                              std::optional<MaterialId> base_material = std::nullopt);
+
+  // A face whose material comes from a grid (land cover), base_material outside it.
+  static FaceLayout gridded(std::shared_ptr<const MaterialGrid> grid, MaterialId base_material);
 
   // Which material, and which texture coordinates, at face point uv (metres).
   LayoutSample at(Vec2 face_uv_m) const;
@@ -59,7 +76,8 @@ class FaceLayout {
   // The window containing uv, if any.
   std::optional<WindowRect> window_at(Vec2 face_uv_m) const;
 
-  bool is_uniform() const { return type_ == nullptr; }
+  bool is_uniform() const { return type_ == nullptr && grid_ == nullptr; }
+  const MaterialGrid* material_grid() const { return grid_.get(); }
   MaterialId base_material() const { return base_material_; }
   const BuildingType* building_type() const { return type_; }
   int windows_per_floor() const { return windows_per_floor_; }
@@ -69,6 +87,7 @@ class FaceLayout {
 
  private:
   const BuildingType* type_ = nullptr;
+  std::shared_ptr<const MaterialGrid> grid_;
   MaterialId base_material_;
   int windows_per_floor_ = 0;
   int floors_ = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <optional>
 
@@ -264,6 +265,12 @@ Face ground_face(const scene::Scene& scene) {
   }
   face.area_m2 = region_area(
       face.outline, make_patch_grid(face.extent_m, scene.settings.patch_size_m).u_bounds_m);
+  if (ground.land_cover) {
+    // The land cover's grid in the ground's face coordinates (u east, v north from x0, y0).
+    auto grid = std::make_shared<materials::MaterialGrid>(*ground.land_cover);
+    grid->origin_m = grid->origin_m - Vec2{ground.x0_m, ground.y0_m};
+    face.layout = materials::FaceLayout::gridded(std::move(grid), ground.material);
+  }
   return face;
 }
 

@@ -103,8 +103,11 @@ LinearRgb SurfaceAppearance::reflectance(std::uint32_t patch_id, Vec2 face_uv_m,
   const std::uint32_t face_id = mesh_.patches[patch_id].face_id;
   const materials::FaceLayout& layout = mesh_.faces[face_id].layout;
   const materials::BuildingType* type = layout.building_type();
-  if (type == nullptr)
-    return material_colour(layout.at(face_uv_m).material, face_uv_m, footprint_m);
+  if (type == nullptr) {
+    // A land-cover grid shows per cell only where the physics splits patches by it.
+    return material_colour(material_detail ? layout.at(face_uv_m).material : layout.base_material(),
+                           face_uv_m, footprint_m);
+  }
   const TypeLook& look = types_[type_of_face_[face_id]];
   if (!material_detail) {
     // The uniform wall: the base skin over windows too.

@@ -32,6 +32,9 @@ urbanray_module(scene
     citygml_scene_importer.cpp
     obj_reader.cpp
     obj_scene_importer.cpp
+    raster_grid.cpp
+    raster_buildings.cpp
+    raster_scene.cpp
     local_origin.cpp
     geographic_position.cpp
   PUBLIC_DEPS urbanray::core urbanray::materials urbanray::sky

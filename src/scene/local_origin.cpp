@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace urbanray::scene {
 namespace {
@@ -55,6 +56,17 @@ void move_to_local_origin(Scene& scene, const Vec3& origin) {
     scene.ground->x1_m -= origin.x;
     scene.ground->y0_m -= origin.y;
     scene.ground->y1_m -= origin.y;
+    if (scene.ground->land_cover) {
+      auto moved = std::make_shared<materials::MaterialGrid>(*scene.ground->land_cover);
+      moved->origin_m = moved->origin_m - flat;
+      scene.ground->land_cover = std::move(moved);
+    }
+  }
+  if (scene.canopy_height) {
+    auto moved = std::make_shared<RasterGrid>(*scene.canopy_height);
+    moved->west_m -= origin.x;
+    moved->north_m -= origin.y;
+    scene.canopy_height = std::move(moved);
   }
   for (Building& building : scene.buildings) {
     for (Vec2& p : building.footprint_m) p = p - flat;

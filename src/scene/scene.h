@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,7 +16,9 @@
 #include "core/physics_settings.h"
 #include "core/vec.h"
 #include "materials/building_type.h"
+#include "materials/face_layout.h"
 #include "materials/material_catalog.h"
+#include "scene/raster_grid.h"
 #include "sky/forcing.h"
 #include "sky/simulation_period.h"
 #include "sky/weather_source.h"
@@ -49,6 +52,9 @@ struct Ground {
   materials::MaterialId material;
   double x0_m = 0, y0_m = 0, x1_m = 0, y1_m = 0;  // x0 < x1, y0 < y1
   FileLocation where;
+  // <landcover>: the material of each cell of a land-cover raster, the grid's origin in scene
+  // coordinates (x, y); `material` outside it. Null: `material` everywhere.
+  std::shared_ptr<const materials::MaterialGrid> land_cover;
 };
 
 // What a polygon of a building's hull is (CityGML's and CityJSON's semantic surfaces; a
@@ -174,6 +180,9 @@ struct Georeference {
 struct Scene {
   std::string name;
   Georeference georeference;
+  // Tree canopy heights above the ground (a SOLWEIG CDSM, <raster cdsm=...>), kept for the
+  // vegetation models; its corner in scene coordinates. Null when none was given.
+  std::shared_ptr<const RasterGrid> canopy_height;
   std::filesystem::path source_path;  // the scene file, for resolving relative paths
   Location location;
   Settings settings;

@@ -19,6 +19,7 @@
 #include "scene/material_lookup.h"
 #include "scene/number_parsing.h"
 #include "scene/planar_polygon.h"
+#include "scene/raster_scene.h"
 #include "scene/weather_builder.h"
 
 namespace urbanray::scene {
@@ -365,6 +366,8 @@ Scene build_scene(const SceneDescription& description, std::vector<std::string>*
   if (description.ground) scene.ground = build_ground(*description.ground);
   scene.buildings = build_buildings(description);
   add_city_buildings(description, scene, warnings);
+  add_raster_buildings(description, scene, warnings);
+  add_land_cover(description, scene, warnings);
   if (uses_building_types(description)) {
     assign_building_types(
         description, building_types ? *building_types : materials::BuildingTypeRegistry::standard(),

@@ -87,6 +87,28 @@ struct CityModelDescription {
   CityModel model;
 };
 
+// <raster dsm="DSM.tif" dem="DEM.tif" landcover="LC.tif" cdsm="CDSM.tif" min_height_m="2"
+// height_step_m="1"/> inside <buildings>: buildings from rasters (raster_buildings.h).
+struct RasterDescription {
+  FileLocation where;
+  std::string label;  // `<raster dsm="DSM.tif">`
+  Located<std::string> dsm, dem;
+  std::optional<Located<std::string>> landcover, cdsm;
+  std::optional<Located<double>> min_height_m, height_step_m;
+};
+
+// <landcover raster="LC.tif"><class value="1" is="asphalt"/>...</landcover>: the ground's
+// material per cell; classes not listed take UMEP's defaults (docs/scene-format.md).
+struct LandCoverDescription {
+  FileLocation where;
+  Located<std::string> raster;
+  struct ClassEntry {
+    Located<std::int64_t> value;
+    Located<std::string> material;
+  };
+  std::vector<ClassEntry> classes;
+};
+
 struct BuildingsDescription {
   FileLocation where;
   // The path of a QU_buildings.inp, relative to the scene, as written. Its buildings are read
@@ -94,6 +116,7 @@ struct BuildingsDescription {
   std::optional<Located<std::string>> quic;
   std::vector<BuildingDescription> buildings;
   std::vector<CityModelDescription> cities;
+  std::vector<RasterDescription> rasters;
 };
 
 struct SurfaceDescription {
@@ -176,6 +199,7 @@ struct SceneDescription {
   std::optional<TimeDescription> time;
   std::optional<WeatherDescription> weather;
   std::optional<GroundDescription> ground;
+  std::optional<LandCoverDescription> landcover;
   std::optional<BuildingsDescription> buildings;
   std::optional<BuildingListDescription> building_list;
   std::optional<CityConfigurationDescription> city_configuration;

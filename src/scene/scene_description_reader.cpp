@@ -139,6 +139,24 @@ WeatherDescription read_weather(const XmlFile& source, pugi::xml_node node) {
   return weather;
 }
 
+LandCoverDescription read_landcover(const XmlFile& source, pugi::xml_node node) {
+  XmlElementReader reader(source, node);
+  LandCoverDescription landcover;
+  landcover.where = reader.location();
+  landcover.raster = reader.required_attribute<std::string>("raster");
+  const auto classes = reader.children("class");
+  reader.finish();
+  for (const pugi::xml_node entry : classes) {
+    XmlElementReader entry_reader(source, entry);
+    LandCoverDescription::ClassEntry mapped;
+    mapped.value = entry_reader.required_attribute<std::int64_t>("value");
+    mapped.material = entry_reader.required_attribute<std::string>("is");
+    entry_reader.finish();
+    landcover.classes.push_back(std::move(mapped));
+  }
+  return landcover;
+}
+
 GroundDescription read_ground(const XmlFile& source, pugi::xml_node node) {
   XmlElementReader reader(source, node);
   GroundDescription ground;
@@ -191,7 +209,22 @@ BuildingsDescription read_buildings(const XmlFile& source, pugi::xml_node node) 
   buildings.quic = reader.optional_attribute<std::string>("quic");
   const auto children = reader.children("building");
   const auto cities = reader.children("city");
+  const auto rasters = reader.children("raster");
   reader.finish();
+  for (const pugi::xml_node raster : rasters) {
+    XmlElementReader raster_reader(source, raster);
+    RasterDescription description;
+    description.where = raster_reader.location();
+    description.dsm = raster_reader.required_attribute<std::string>("dsm");
+    description.dem = raster_reader.required_attribute<std::string>("dem");
+    description.landcover = raster_reader.optional_attribute<std::string>("landcover");
+    description.cdsm = raster_reader.optional_attribute<std::string>("cdsm");
+    description.min_height_m = raster_reader.optional_attribute<double>("min_height_m");
+    description.height_step_m = raster_reader.optional_attribute<double>("height_step_m");
+    raster_reader.finish();
+    description.label = xml_attribute_label("raster", "dsm", description.dsm.text);
+    buildings.rasters.push_back(std::move(description));
+  }
   for (const pugi::xml_node child : children) {
     buildings.buildings.push_back(read_building(source, child));
   }
@@ -381,6 +414,7 @@ SceneDescription read_scene_description(const XmlFile& source) {
   const auto time = reader.optional_child("time");
   const auto weather = reader.optional_child("weather");
   const auto ground = reader.optional_child("ground");
+  const auto landcover = reader.optional_child("landcover");
   const auto buildings = reader.optional_child("buildings");
   const auto building_list = reader.optional_child("buildingList");
   const auto city_configuration = reader.optional_child("cityConfiguration");
@@ -396,6 +430,7 @@ SceneDescription read_scene_description(const XmlFile& source) {
   if (time) scene.time = read_time(source, *time);
   if (weather) scene.weather = read_weather(source, *weather);
   if (ground) scene.ground = read_ground(source, *ground);
+  if (landcover) scene.landcover = read_landcover(source, *landcover);
   if (buildings) scene.buildings = read_buildings(source, *buildings);
   if (building_list) scene.building_list = read_building_list(source, *building_list);
   if (city_configuration) {

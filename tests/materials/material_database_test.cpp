@@ -49,10 +49,11 @@ TEST(MaterialDatabase, ShipsEveryNameTheIssueAndTheBuildingTypesUse) {
         "granite",        "grass",         "gravel",          "metal_roof", "red_brick",
         "soil",           "tar_paper",     "white",           "wood",       "white_pigment",
         "light_concrete", "dark_concrete", "marble",          "mud_brick",  "clear_glass",
-        "steel",          "window_frame",  "ideal_reflector", "limestone",  "slate"}) {
+        "steel",          "window_frame",  "ideal_reflector", "limestone",  "slate",
+        "water"}) {
     EXPECT_TRUE(shipped().find(name).has_value()) << name;
   }
-  EXPECT_EQ(shipped().size(), 25u);
+  EXPECT_EQ(shipped().size(), 26u);
 }
 
 TEST(MaterialDatabase, ValuesTheThesisAndIssueName) {
@@ -101,7 +102,7 @@ TEST(MaterialDatabase, IdsFollowTheNamesInOrder) {
   EXPECT_EQ(shipped().names_joined(),
             "asphalt, black, clay_tile, clear_glass, concrete, dark_concrete, glass, granite, "
             "grass, gravel, ideal_reflector, light_concrete, limestone, marble, metal_roof, "
-            "mud_brick, red_brick, slate, soil, steel, tar_paper, white, white_pigment, "
+            "mud_brick, red_brick, slate, soil, steel, tar_paper, water, white, white_pigment, "
             "window_frame, wood");
 }
 

@@ -15,6 +15,7 @@ urbanray_test(urbanray_scene_tests
     cityjson_test.cpp
     city_data_test.cpp
     obj_test.cpp
-  DEPS urbanray::scene urbanray::mesh urbanray_test_support)
+    raster_test.cpp
+  DEPS urbanray::scene urbanray::mesh urbanray_test_support GDAL::GDAL)
 target_compile_definitions(urbanray_scene_tests PRIVATE
   URBANRAY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -54,10 +54,10 @@ TEST(SceneErrors, UnknownElement) {
   EXPECT_TRUE(scene_fails(
       scene_with("  <settings/>\n  <bulding/>\n"), 3, 3,
       "<bulding>: unknown element in <scene>; valid: location, settings, physics, time, weather, "
-      "ground, buildings, buildingList, cityConfiguration, surfaces, sensors, "
+      "ground, landcover, buildings, buildingList, cityConfiguration, surfaces, sensors, "
       "cameras"));
   EXPECT_TRUE(scene_fails(scene_with("  <buildings>\n    <box/>\n  </buildings>\n"), 3, 5,
-                          "<box>: unknown element in <buildings>; valid: building, city"));
+                          "<box>: unknown element in <buildings>; valid: building, city, raster"));
   EXPECT_TRUE(
       scene_fails(scene_with("  <location><x/></location>\n"), 2, 13,
                   "<x>: unknown element in <location>; <location> takes no child elements"));

@@ -20,7 +20,7 @@ const std::string kDataDir = URBANRAY_TEST_DATA_DIR "/scene";
 const std::string kMaterials =
     "asphalt, black, clay_tile, clear_glass, concrete, dark_concrete, glass, granite, grass, "
     "gravel, ideal_reflector, light_concrete, limestone, marble, metal_roof, mud_brick, "
-    "red_brick, slate, soil, steel, tar_paper, white, white_pigment, window_frame, wood";
+    "red_brick, slate, soil, steel, tar_paper, water, white, white_pigment, window_frame, wood";
 
 // <buildings> holding one <building> on line 3 (its first attribute at column 15).
 std::string one_building(const std::string& attributes, const std::string& content = "") {

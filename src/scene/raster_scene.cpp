@@ -1,0 +1,169 @@
+#include "scene/raster_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "core/input_error.h"
+#include "materials/material_catalog.h"
+#include "scene/material_lookup.h"
+#include "scene/raster_buildings.h"
+
+namespace urbanray::scene {
+namespace {
+
+RasterGrid read_named(const SceneDescription& description, const Located<std::string>& name) {
+  if (name.value.empty()) throw InputError(name.where, name.label + ": expected a raster file");
+  const std::filesystem::path path =
+      std::filesystem::path(description.path).parent_path() / name.value;
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw InputError(name.where, name.label + ": raster file not found: " + path.string());
+  }
+  return read_raster(path, name.where, name.label);
+}
+
+void require_same_grid(const RasterGrid& reference, const RasterGrid& grid,
+                       const Located<std::string>& name) {
+  if (!reference.same_grid(grid)) {
+    throw InputError(name.where,
+                     name.label + ": " + grid.path + " is not on the grid of " + reference.path +
+                         " (" + std::to_string(grid.columns) + " x " + std::to_string(grid.rows) +
+                         " cells vs " + std::to_string(reference.columns) + " x " +
+                         std::to_string(reference.rows) +
+                         ", or another corner or cell size); resample them to one grid");
+  }
+}
+
+void adopt_crs(Scene& scene, const RasterGrid& grid, const FileLocation& where,
+               const std::string& label) {
+  if (grid.crs.empty()) return;
+  if (!scene.georeference.crs.empty() && scene.georeference.crs != grid.crs) {
+    throw InputError(where, label + ": the raster is in " + grid.crs +
+                                " but the scene's data is in " + scene.georeference.crs +
+                                "; give all data in one coordinate reference system");
+  }
+  scene.georeference.crs = grid.crs;
+}
+
+}  // namespace
+
+void add_raster_buildings(const SceneDescription& description, Scene& scene,
+                          std::vector<std::string>* warnings) {
+  if (!description.buildings) return;
+  for (const RasterDescription& raster : description.buildings->rasters) {
+    const RasterGrid dsm = read_named(description, raster.dsm);
+    const RasterGrid dem = read_named(description, raster.dem);
+    require_same_grid(dsm, dem, raster.dem);
+    std::optional<RasterGrid> land_cover;
+    if (raster.landcover) {
+      land_cover = read_named(description, *raster.landcover);
+      require_same_grid(dsm, *land_cover, *raster.landcover);
+    }
+    RasterBuildingOptions options;
+    if (raster.min_height_m) {
+      if (!(raster.min_height_m->value > 0)) {
+        throw InputError(raster.min_height_m->where,
+                         raster.min_height_m->label + ": expected a positive number of metres");
+      }
+      options.min_height_m = raster.min_height_m->value;
+    }
+    if (raster.height_step_m) {
+      if (!(raster.height_step_m->value > 0)) {
+        throw InputError(raster.height_step_m->where,
+                         raster.height_step_m->label + ": expected a positive number of metres");
+      }
+      options.height_step_m = raster.height_step_m->value;
+    }
+    int next_id = 1;
+    for (const Building& b : scene.buildings) next_id = std::max(next_id, b.id + 1);
+    RasterBuildingReport report;
+    std::vector<Building> buildings = raster_buildings(
+        dsm, dem, land_cover ? &*land_cover : nullptr, options, next_id, raster.where, report);
+    for (Building& building : buildings) scene.buildings.push_back(std::move(building));
+    adopt_crs(scene, dsm, raster.where, raster.label);
+    if (!scene.ground) {
+      Ground ground;
+      ground.where = raster.where;
+      ground.material = materials::MaterialCatalog::builtin().default_ground();
+      ground.x0_m = dsm.west_m;
+      ground.x1_m = dsm.east_m();
+      ground.y0_m = dsm.south_m();
+      ground.y1_m = dsm.north_m;
+      scene.ground = std::move(ground);
+    }
+    if (raster.cdsm) {
+      RasterGrid canopy = read_named(description, *raster.cdsm);
+      require_same_grid(dsm, canopy, *raster.cdsm);
+      scene.canopy_height = std::make_shared<RasterGrid>(std::move(canopy));
+    }
+    if (warnings && report.building_cells == 0) {
+      warnings->push_back(raster.where.to_string() + ": " + raster.label + ": no cell rises " +
+                          std::to_string(options.min_height_m) + " m above the DEM" +
+                          (land_cover ? " where the land cover is buildings" : "") +
+                          ": no buildings");
+    }
+  }
+}
+
+void add_land_cover(const SceneDescription& description, Scene& scene,
+                    std::vector<std::string>* warnings) {
+  if (!description.landcover) return;
+  const LandCoverDescription& landcover = *description.landcover;
+  if (!scene.ground) {
+    throw InputError(landcover.where,
+                     "<landcover>: the scene has no ground to lay it on; give a <ground> or "
+                     "buildings from a <raster> or a <city>");
+  }
+  const RasterGrid grid = read_named(description, landcover.raster);
+  adopt_crs(scene, grid, landcover.where, "<landcover>");
+
+  // Step 1: the class table, UMEP's defaults overridden by <class>.
+  std::map<long, materials::MaterialId> material_of_class;
+  const materials::MaterialCatalog& catalog = materials::MaterialCatalog::builtin();
+  for (const LandCoverClass& umep : kUmepLandCoverClasses) {
+    if (const auto material = catalog.find(umep.material))
+      material_of_class[umep.value] = *material;
+  }
+  for (const auto& entry : landcover.classes) {
+    material_of_class[static_cast<long>(entry.value.value)] = lookup_material(
+        std::optional<Located<std::string>>(entry.material), scene.ground->material);
+  }
+
+  // Step 2: the grid, row 0 at the south (MaterialGrid's order), in the raster's coordinates.
+  auto cells = std::make_shared<materials::MaterialGrid>();
+  cells->origin_m = {grid.west_m, grid.south_m()};
+  cells->cell_m = {grid.cell_x_m, grid.cell_y_m};
+  cells->columns = grid.columns;
+  cells->rows = grid.rows;
+  cells->cells.resize(grid.values.size(), scene.ground->material);
+  std::map<long, std::size_t> unknown;
+  for (int row = 0; row < grid.rows; ++row) {
+    for (int column = 0; column < grid.columns; ++column) {
+      const std::size_t from = grid.index(column, grid.rows - 1 - row);
+      if (!grid.valid[from]) continue;
+      const long value = std::lround(grid.values[from]);
+      const auto it = material_of_class.find(value);
+      if (it == material_of_class.end()) {
+        ++unknown[value];
+        continue;
+      }
+      cells->cells[static_cast<std::size_t>(row) * grid.columns + column] = it->second;
+    }
+  }
+  if (!unknown.empty() && warnings) {
+    std::string list;
+    for (const auto& [value, count] : unknown) {
+      list += (list.empty() ? "" : ", ") + std::string("class ") + std::to_string(value) + " (" +
+              std::to_string(count) + " cells)";
+    }
+    warnings->push_back(landcover.where.to_string() +
+                        ": <landcover>: classes without a <class value=... is=...> and not "
+                        "UMEP's take the ground's material: " +
+                        list);
+  }
+  scene.ground->land_cover = std::move(cells);
+}
+
+}  // namespace urbanray::scene
