@@ -27,3 +27,17 @@ mkdir -p "$out"
 "$urbanray" render examples/gothenburg-canyon/scene.xml --eye 5,-6,45 --look-at 5,40,0 --fov 55 \
     --mode visual --run "$run" --time 2003-07-31T15:00 --spp 16 \
     -o "$out/gothenburg-canyon-visual.png"
+
+# Real cities (CityJSON, in their own coordinates; the camera in the local frame urbanray
+# moves them to, `urbanray info` prints its origin): the Delft tile of cjio's test data and a
+# Den Haag tile of dtcc-core's. They are third-party data, read where the tests read them
+# (URBANRAY_DATA_DIR, default ../shared/data); skipped when they are not there.
+data="${URBANRAY_DATA_DIR:-../shared/data}"
+if [ -f "$data/city/delft.json" ]; then
+  "$urbanray" render "$data/city/delft.json" --eye 120,-640,150 --look-at -59,-460,0 --fov 55 \
+      --time 2003-07-30T15:00 --size 1200x600 -o "$out/delft-visual.png"
+fi
+if [ -f "$data/city/DenHaag_01.city.json.zip" ]; then
+  "$urbanray" render "$data/city/DenHaag_01.city.json.zip" --eye 50,-420,230 --look-at -300,-40,0 \
+      --fov 50 --time 2003-07-30T15:00 --size 1200x600 -o "$out/den-haag-visual.png"
+fi

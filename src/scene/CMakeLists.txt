@@ -35,6 +35,7 @@ urbanray_module(scene
     raster_grid.cpp
     raster_buildings.cpp
     raster_scene.cpp
+    city_import.cpp
     local_origin.cpp
     geographic_position.cpp
   PUBLIC_DEPS urbanray::core urbanray::materials urbanray::sky

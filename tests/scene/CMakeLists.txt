@@ -16,6 +16,7 @@ urbanray_test(urbanray_scene_tests
     city_data_test.cpp
     obj_test.cpp
     raster_test.cpp
+    city_import_test.cpp
   DEPS urbanray::scene urbanray::mesh urbanray_test_support GDAL::GDAL)
 target_compile_definitions(urbanray_scene_tests PRIVATE
   URBANRAY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

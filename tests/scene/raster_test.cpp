@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 
@@ -14,6 +15,7 @@
 #include "materials/material_catalog.h"
 #include "mesh/face_builder.h"
 #include "mesh/mesh.h"
+#include "scene/city_import.h"
 #include "scene/footprint.h"
 #include "scene/scene_loader.h"
 #include "support/third_party_data.h"
@@ -153,6 +155,22 @@ TEST_F(Rasters, MismatchedGridsAreAnErrorNamingBoth) {
     EXPECT_NE(std::string(error.what()).find("is not on the grid of"), std::string::npos)
         << error.what();
   }
+}
+
+TEST_F(Rasters, ImportWritesASceneOfTheSameBuildings) {
+  const std::filesystem::path scene_path = folder_ / "imported.xml";
+  const std::string text = import_rasters_as_scene_xml(
+      {folder_ / "dsm.tif", folder_ / "dem.tif", folder_ / "lc.tif", folder_ / "cdsm.tif"},
+      scene_path);
+  EXPECT_NE(text.find("<raster dsm=\"dsm.tif\" dem=\"dem.tif\" landcover=\"lc.tif\""),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("<landcover raster=\"lc.tif\""), std::string::npos) << text;
+  std::ofstream(scene_path) << text;
+  std::vector<std::string> warnings;
+  const Scene imported = load_scene(scene_path, warnings);
+  EXPECT_EQ(imported.buildings.size(), load().buildings.size());
+  EXPECT_NEAR(imported.location.latitude_deg, 57.7, 0.1);
 }
 
 TEST(RasterData, GustavAdolfsTorgRastersGiveBuildingsAndLandCover) {
