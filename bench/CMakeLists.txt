@@ -57,3 +57,13 @@ target_link_libraries(urbanray_bench_run PRIVATE urbanray::pipeline urbanray::sc
 target_compile_definitions(urbanray_bench_run PRIVATE
   URBANRAY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 urbanray_target_settings(urbanray_bench_run)
+
+# urbanray_bench_city_import: a city model from its text to the mesh (CityJSON parse, polygon
+# cleaning, local frame, faces, party walls, patches), on Den Haag (third-party data) and on
+# generated models of 1,000 to 10,000 buildings, with the mesh's memory per face.
+add_executable(urbanray_bench_city_import city_import_bench.cpp)
+target_link_libraries(urbanray_bench_city_import PRIVATE urbanray::scene urbanray::mesh
+                      benchmark::benchmark)
+target_compile_definitions(urbanray_bench_city_import PRIVATE
+  URBANRAY_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+urbanray_target_settings(urbanray_bench_city_import)

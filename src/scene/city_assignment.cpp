@@ -126,6 +126,20 @@ bool TypeRules::admits(double height_m, double footprint_area_m2) const {
          within(footprint_area_m2, min_footprint_m2, max_footprint_m2);
 }
 
+bool TypeRules::admits(const CityBuilding& building) const {
+  if (!admits(building.height_m, building.footprint_area_m2)) return false;
+  if (function && building.function != *function) return false;
+  if (roof_type && building.roof_type != *roof_type) return false;
+  const auto within = [](const std::optional<double>& value, const std::optional<double>& low,
+                         const std::optional<double>& high) {
+    if (!low && !high) return true;
+    return value && (!low || *value >= *low) && (!high || *value < *high);
+  };
+  return within(building.year_of_construction, min_year_of_construction,
+                max_year_of_construction) &&
+         within(building.storeys_above_ground, min_storeys_above_ground, max_storeys_above_ground);
+}
+
 std::vector<std::size_t> largest_remainder(std::size_t seats, std::span<const double> weights,
                                            std::span<const std::size_t> tie_order) {
   UR_CHECK_EQ(tie_order.size(), weights.size(), "one tie rank per party");
@@ -191,7 +205,7 @@ CityAssignment assign_city(std::span<const CityBuilding> buildings,
     }
     std::vector<bool> admitters(types.size());
     for (std::size_t g = 0; g < types.size(); ++g) {
-      admitters[g] = types[g].rules.admits(building.height_m, building.footprint_area_m2);
+      admitters[g] = types[g].rules.admits(building);
     }
     if (std::find(admitters.begin(), admitters.end(), true) == admitters.end()) {
       ++result.eligible_for_none;

@@ -30,6 +30,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace urbanray::scene {
@@ -37,11 +38,19 @@ namespace urbanray::scene {
 // Which buildings a type may go to: min <= value < max for every bound given (half-open, so
 // "min_height_m 40" on one type and "max_height_m 40" on another split the buildings
 // without overlap).
+struct CityBuilding;
+
 struct TypeRules {
   std::optional<double> min_height_m, max_height_m;
   std::optional<double> min_footprint_m2, max_footprint_m2;
+  // On a city model's attributes (scene::BuildingAttributes): equal to the text given, or
+  // min <= value < max. A building that lacks an attribute a rule names is not admitted.
+  std::optional<std::string> function, roof_type;
+  std::optional<double> min_year_of_construction, max_year_of_construction;
+  std::optional<double> min_storeys_above_ground, max_storeys_above_ground;
 
   bool admits(double height_m, double footprint_area_m2) const;
+  bool admits(const CityBuilding& building) const;
 };
 
 struct CityBuilding {
@@ -50,6 +59,9 @@ struct CityBuilding {
   // A type chosen for this building by name: kept, never replaced by a random one. In the
   // caller's numbering (CityTypeShare::type).
   std::optional<std::size_t> explicit_type;
+  // A city model's attributes, for the rules on them.
+  std::string function{}, roof_type{};  // empty when unknown
+  std::optional<double> year_of_construction{}, storeys_above_ground{};
 };
 
 struct CityTypeShare {

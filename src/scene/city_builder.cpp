@@ -52,6 +52,14 @@ TypeRules rules_of(const CityTypeShareDescription& type) {
   require_below(type.min_height_m, "min_height_m", type.max_height_m, "max_height_m");
   require_below(type.min_footprint_m2, "min_footprint_m2", type.max_footprint_m2,
                 "max_footprint_m2");
+  if (type.function) rules.function = type.function->value;
+  if (type.roof_type) rules.roof_type = type.roof_type->value;
+  if (type.min_year) rules.min_year_of_construction = type.min_year->value;
+  if (type.max_year) rules.max_year_of_construction = type.max_year->value;
+  rules.min_storeys_above_ground = bound(type.min_storeys, "min_storeys", "storeys");
+  rules.max_storeys_above_ground = bound(type.max_storeys, "max_storeys", "storeys");
+  require_below(type.min_year, "min_year", type.max_year, "max_year");
+  require_below(type.min_storeys, "min_storeys", type.max_storeys, "max_storeys");
   return rules;
 }
 
@@ -172,8 +180,17 @@ void assign_building_types(const SceneDescription& description,
     const Building& building = scene.buildings[i];
     std::optional<std::size_t> explicit_type;
     if (explicit_types[i]) explicit_type = explicit_types[i]->type.index;
-    city_buildings.push_back(
-        {building.height_m, std::abs(signed_area(building.footprint_m)), explicit_type});
+    CityBuilding facts;
+    facts.height_m = building.height_m;
+    facts.footprint_area_m2 = std::abs(signed_area(building.footprint_m));
+    facts.function = building.attributes.function;
+    facts.roof_type = building.attributes.roof_type;
+    if (building.attributes.year_of_construction)
+      facts.year_of_construction = *building.attributes.year_of_construction;
+    if (building.attributes.storeys_above_ground)
+      facts.storeys_above_ground = *building.attributes.storeys_above_ground;
+    facts.explicit_type = explicit_type;
+    city_buildings.push_back(std::move(facts));
   }
   std::vector<std::optional<std::size_t>> type_of_building(scene.buildings.size());
   for (std::size_t i = 0; i < scene.buildings.size(); ++i) {

@@ -180,6 +180,9 @@ struct CityTypeShareDescription {
   Located<std::string> type;
   Located<double> perc;
   std::optional<Located<double>> min_height_m, max_height_m, min_footprint_m2, max_footprint_m2;
+  // Rules on city models' attributes (BuildingAttributes).
+  std::optional<Located<std::string>> function, roof_type;
+  std::optional<Located<double>> min_year, max_year, min_storeys, max_storeys;
 };
 
 struct CityConfigurationDescription {

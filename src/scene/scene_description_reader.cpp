@@ -313,6 +313,12 @@ CityConfigurationDescription read_city_configuration(const XmlFile& source, pugi
     type.max_height_m = type_reader.optional_attribute<double>("max_height_m");
     type.min_footprint_m2 = type_reader.optional_attribute<double>("min_footprint_m2");
     type.max_footprint_m2 = type_reader.optional_attribute<double>("max_footprint_m2");
+    type.function = type_reader.optional_attribute<std::string>("function");
+    type.roof_type = type_reader.optional_attribute<std::string>("roof_type");
+    type.min_year = type_reader.optional_attribute<double>("min_year");
+    type.max_year = type_reader.optional_attribute<double>("max_year");
+    type.min_storeys = type_reader.optional_attribute<double>("min_storeys");
+    type.max_storeys = type_reader.optional_attribute<double>("max_storeys");
     type.type = read_type_name(source, type_reader);
     city.types.push_back(std::move(type));
   }

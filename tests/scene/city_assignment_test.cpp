@@ -337,5 +337,25 @@ TEST(TypeShareFlow, FindsTheBlockingTypesAndReroutesTakes) {
   EXPECT_EQ(swap.flow(1, class_of_genre_0), 1u);
 }
 
+TEST(CityAssignment, RulesOnAttributesAdmitOnlyBuildingsThatHaveThem) {
+  TypeRules rules;
+  rules.function = "residential";
+  rules.min_year_of_construction = 1900;
+  rules.max_year_of_construction = 1950;
+  CityBuilding old_house{10, 100, std::nullopt, "residential", "gabled", 1931.0, 2.0};
+  EXPECT_TRUE(rules.admits(old_house));
+  CityBuilding new_house = old_house;
+  new_house.year_of_construction = 1950;  // max is exclusive
+  EXPECT_FALSE(rules.admits(new_house));
+  CityBuilding office = old_house;
+  office.function = "office";
+  EXPECT_FALSE(rules.admits(office));
+  CityBuilding unknown_year = old_house;
+  unknown_year.year_of_construction.reset();
+  EXPECT_FALSE(rules.admits(unknown_year));
+  // Without attribute rules, attributes do not matter.
+  EXPECT_TRUE(TypeRules{}.admits(unknown_year));
+}
+
 }  // namespace
 }  // namespace urbanray::scene

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/input_error.h"
+#include "materials/building_type_registry.h"
 #include "mesh/mesh.h"
 #include "scene/scene_importer.h"
 #include "scene/scene_loader.h"
@@ -253,6 +254,31 @@ TEST(CityJson, TheBundledSmallCityHidesExactlyItsPartyWalls) {
   EXPECT_NEAR(roof, 36.0 * 36.0 - 16.0 * 16.0, 1e-6);
   // The period's local times use the UTC offset taken from the model's longitude.
   ASSERT_TRUE(scene.period.has_value());
+}
+
+TEST(CityJson, CityConfigurationRulesSelectByTheModelsAttributes) {
+  // The small city: four terraced houses (residential, 1912-1915), a courtyard block
+  // (residential, 1934) and a tower of two parts (office, 1972, from their parent).
+  const std::string xml = R"(<scene version="1" name="rules"><buildings>
+      <city file="small-city.city.json"/></buildings>
+    <cityConfiguration seed="3">
+      <building_genre perc="50" function="office">GlassCurtainWall</building_genre>
+      <building_genre perc="50" function="residential" max_year="1930">RedBrickType1</building_genre>
+    </cityConfiguration></scene>)";
+  std::vector<std::string> warnings;
+  const Scene scene =
+      load_scene(SceneInput{URBANRAY_EXAMPLES_DIR "/small-city/rules.xml", xml}, warnings);
+  ASSERT_NE(scene.building_types, nullptr);
+  for (const Building& b : scene.buildings) {
+    const std::string& id = b.attributes.source_id;
+    if (id == "courtyard-block") {
+      EXPECT_FALSE(b.building_type.has_value()) << "1934 is after max_year";
+      continue;
+    }
+    ASSERT_TRUE(b.building_type.has_value()) << id;
+    const std::string type = scene.building_types->type(*b.building_type).name;
+    EXPECT_EQ(type, id.rfind("tower", 0) == 0 ? "GlassCurtainWall" : "RedBrickType1") << id;
+  }
 }
 
 std::string error_of(const std::string& text) {
