@@ -12,6 +12,17 @@ std::string named(const std::vector<std::string>& ids, std::size_t count) {
 
 }  // namespace
 
+std::vector<std::string> not_imported_warnings(const std::string& path,
+                                               const std::map<std::string, std::size_t>& counts) {
+  if (counts.empty()) return {};
+  std::string list;
+  for (const auto& [type, count] : counts) {
+    list += (list.empty() ? "" : ", ") + std::to_string(count) + " " + type;
+  }
+  return {path +
+          ": city objects urbanray does not import yet (only Building and BuildingPart): " + list};
+}
+
 std::vector<std::string> repair_warnings(const CityModel& model) {
   const CityRepairs& r = model.repairs;
   std::vector<std::string> warnings;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,11 @@ struct CityModel {
   std::vector<ModelBuilding> buildings;
   CityRepairs repairs;
 };
+
+// The warning for the object types a reader skipped, by type with counts ("3 Bridge, 143
+// Road"); empty when none was.
+std::vector<std::string> not_imported_warnings(const std::string& path,
+                                               const std::map<std::string, std::size_t>& counts);
 
 // Warnings that say what was repaired (one line per kind of repair, with counts and up to
 // five ids), prefixed by the model's path.

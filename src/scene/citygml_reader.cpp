@@ -148,15 +148,9 @@ class Reader {
   }
 
   void finish(const std::string& path, std::vector<std::string>& warnings) const {
-    if (not_imported_.empty()) return;
-    std::string list;
-    for (const auto& [type, count] : not_imported_) {
-      list += (list.empty() ? "" : ", ") + std::to_string(count) + " " + type;
+    for (std::string& warning : not_imported_warnings(path, not_imported_)) {
+      warnings.push_back(std::move(warning));
     }
-    warnings.push_back(path +
-                       ": city objects urbanray does not import yet (only Building and "
-                       "BuildingPart): " +
-                       list);
   }
 
  private:

@@ -185,15 +185,8 @@ class Reader {
       if (!a.storeys_above_ground) a.storeys_above_ground = p.storeys_above_ground;
       if (a.roof_type.empty()) a.roof_type = p.roof_type;
     }
-    if (!not_imported_.empty()) {
-      std::string list;
-      for (const auto& [type, count] : not_imported_) {
-        list += (list.empty() ? "" : ", ") + std::to_string(count) + " " + type;
-      }
-      warnings.push_back(path_ +
-                         ": city objects urbanray does not import yet (only Building "
-                         "and BuildingPart): " +
-                         list);
+    for (std::string& warning : not_imported_warnings(path_, not_imported_)) {
+      warnings.push_back(std::move(warning));
     }
   }
 

@@ -9,6 +9,7 @@
 #include "core/number_format.h"
 #include "materials/material_catalog.h"
 #include "scene/building_builder.h"
+#include "scene/city_buildings.h"
 
 namespace urbanray::scene {
 namespace {
@@ -70,19 +71,8 @@ struct QuicGroundExtent {
 
 std::optional<QuicGroundExtent> quic_ground_extent(const std::vector<Building>& buildings) {
   if (buildings.empty()) return std::nullopt;
-  double x0 = std::numeric_limits<double>::max(), y0 = x0;
-  double x1 = std::numeric_limits<double>::lowest(), y1 = x1;
-  double margin_m = 0;
-  for (const Building& building : buildings) {
-    for (const Vec2& p : building.footprint_m) {
-      x0 = std::min(x0, p.x);
-      y0 = std::min(y0, p.y);
-      x1 = std::max(x1, p.x);
-      y1 = std::max(y1, p.y);
-    }
-    margin_m = std::max(margin_m, building.top_m());
-  }
-  return QuicGroundExtent{x0 - margin_m, y0 - margin_m, x1 + margin_m, y1 + margin_m};
+  const Ground ground = ground_around(buildings, FileLocation{});
+  return QuicGroundExtent{ground.x0_m, ground.y0_m, ground.x1_m, ground.y1_m};
 }
 
 }  // namespace

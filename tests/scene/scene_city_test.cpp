@@ -419,9 +419,11 @@ TEST(SceneCity, CityConfigurationErrors) {
   // Schema.
   EXPECT_TRUE(city_scene_fails(city("    <building_genre>Brick</building_genre>\n"), 6, 5,
                                "<building_genre>: missing required attribute perc"));
-  EXPECT_TRUE(city_scene_fails(city(type("perc=\"100\" min_hieght_m=\"3\"", "Brick")), 6, 32,
-                               "<building_genre min_hieght_m>: unknown attribute; valid: perc, "
-                               "min_height_m, max_height_m, min_footprint_m2, max_footprint_m2"));
+  EXPECT_TRUE(city_scene_fails(
+      city(type("perc=\"100\" min_hieght_m=\"3\"", "Brick")), 6, 32,
+      "<building_genre min_hieght_m>: unknown attribute; valid: perc, "
+      "min_height_m, max_height_m, min_footprint_m2, max_footprint_m2, function, roof_type, "
+      "min_year, max_year, min_storeys, max_storeys"));
   EXPECT_TRUE(city_scene_fails(city(type("perc=\"half\"", "Brick")), 6, 21,
                                "<building_genre perc=\"half\">: expected a number, got 'half'"));
   EXPECT_TRUE(city_scene_fails(city("    <genre perc=\"100\">Brick</genre>\n"), 6, 5,
