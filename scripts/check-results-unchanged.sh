@@ -40,6 +40,8 @@ jobs() {
   rm -rf "$out"
   mkdir -p "$out"
   for scene in examples/*/*.xml; do
+    # Only the examples the baseline has: a newer example may use what it cannot read.
+    git cat-file -e "$revision:$scene" 2>/dev/null || continue
     local name
     name=$(echo "${scene#examples/}" | tr '/' '_')
     name="${name%.xml}"
@@ -66,10 +68,24 @@ path = sys.argv[1]
 with open(path) as f:
     summary = json.load(f, object_pairs_hook=dict)
 summary.pop("time_s", None)
+# Keys added after the baseline (the local frame and party walls, 2026-12): left out.
+summary.pop("georeference", None)
 with open(path + ".without-times", "w") as f:
     json.dump(summary, f, indent=2)
 EOF
     rm "$summary"
+  done
+  find "$out" -name '*.info.json' -print0 | while IFS= read -r -d '' info; do
+    python3 - "$info" <<'EOF'
+import json, sys
+path = sys.argv[1]
+with open(path) as f:
+    info = json.load(f, object_pairs_hook=dict)
+for key in ("party_wall_m2", "crs", "origin_m"):
+    info.pop(key, None)
+with open(path, "w") as f:
+    json.dump(info, f, indent=2)
+EOF
   done
 }
 
