@@ -258,7 +258,11 @@ void patch_face(const Face& face, double patch_size_m, FacePatches& out) {
     patch.face_id = face.id;
     patch.kind = face.kind;
     patch.building_id = face.building_id;
-    patch.material = face.material;
+    // A land-cover grid gives each patch the class at its centroid, so that the physics sees
+    // the land cover with material detail off too (on, elements split patches by class).
+    patch.material = face.layout.material_grid() != nullptr
+                         ? face.layout.at(cell.centroid_uv).material
+                         : face.material;
     patch.cell = {c,
                   r,
                   {grid.u_bounds_m[c], grid.v_bounds_m[r]},

@@ -24,6 +24,7 @@ struct Patch {
   std::uint32_t face_id = 0;
   SurfaceKind kind = SurfaceKind::wall;
   std::optional<int> building_id;
+  // The face's material; on a face with a land-cover grid, the grid's at the patch's centroid.
   materials::MaterialId material;
   PatchCell cell;
   Vec3 centroid_m;  // area-weighted centroid of the clipped cell

@@ -104,9 +104,11 @@ LinearRgb SurfaceAppearance::reflectance(std::uint32_t patch_id, Vec2 face_uv_m,
   const materials::FaceLayout& layout = mesh_.faces[face_id].layout;
   const materials::BuildingType* type = layout.building_type();
   if (type == nullptr) {
-    // A land-cover grid shows per cell only where the physics splits patches by it.
-    return material_colour(material_detail ? layout.at(face_uv_m).material : layout.base_material(),
-                           face_uv_m, footprint_m);
+    // A land-cover grid shows per cell where the physics splits patches by it, else per patch
+    // (the patch's material: the class at its centroid).
+    return material_colour(
+        material_detail ? layout.at(face_uv_m).material : mesh_.patches[patch_id].material,
+        face_uv_m, footprint_m);
   }
   const TypeLook& look = types_[type_of_face_[face_id]];
   if (!material_detail) {

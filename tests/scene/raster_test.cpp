@@ -138,6 +138,17 @@ TEST_F(Rasters, TheLandCoverGivesTheGroundItsMaterialPerCell) {
   EXPECT_TRUE(at(8, 0) == *catalog.find("water"));
   EXPECT_TRUE(at(0, 11) == *catalog.find("grass"));
   EXPECT_TRUE(at(9, 9) == *catalog.find("grass"));  // the ground beneath the tree
+  // Patches (1 m, four to a cell) take the class at their centroid, material detail off too.
+  const mesh::Mesh mesh = mesh::build_mesh(scene);
+  double water_m2 = 0, asphalt_m2 = 0;
+  for (const mesh::Patch& patch : mesh.patches) {
+    if (patch.kind != mesh::SurfaceKind::ground) continue;
+    if (patch.material == *catalog.find("water")) water_m2 += patch.area_m2;
+    if (patch.material == *catalog.find("asphalt")) asphalt_m2 += patch.area_m2;
+  }
+  // Water: columns 6-11 of rows 0-10, less the tree's grass cell, 4 m2 a cell.
+  EXPECT_NEAR(water_m2, (6 * 11 - 1) * 4.0, 1e-9);
+  EXPECT_GT(asphalt_m2, 0.0);
 }
 
 TEST_F(Rasters, MismatchedGridsAreAnErrorNamingBoth) {
