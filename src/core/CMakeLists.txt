@@ -2,7 +2,7 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.h
 urbanray_module(core
   SOURCES file_location.cpp input_error.cpp atomic_file.cpp number_format.cpp number_parsing.cpp
           resource_path.cpp xml_file.cpp xml_element_reader.cpp physics_settings.cpp colour_map_name.cpp
-          text_file.cpp planar_region.cpp
+          text_file.cpp planar_region.cpp text_location.cpp
   PUBLIC_DEPS pugixml::pugixml
   PRIVATE_DEPS GEOS::geos_c
 )

@@ -1,5 +1,7 @@
 #include "core/xml_file.h"
 
+#include "core/text_location.h"
+
 #include <algorithm>
 
 #include "core/input_error.h"
@@ -23,10 +25,7 @@ XmlFile::XmlFile(std::string path, std::string text)
 }
 
 void XmlFile::parse() {
-  line_starts_.push_back(0);
-  for (std::size_t i = 0; i < text_.size(); ++i) {
-    if (text_[i] == '\n') line_starts_.push_back(i + 1);
-  }
+  line_starts_ = line_starts_of(text_);
   // Line ends are left as they are (no parse_eol): pugixml then never shifts text inside its
   // buffer, so node offsets map straight onto the file.
   const unsigned options = pugi::parse_default & ~pugi::parse_eol;
@@ -40,15 +39,7 @@ void XmlFile::parse() {
 }
 
 FileLocation XmlFile::location_at(std::size_t offset) const {
-  offset = std::min(offset, text_.size());
-  const auto next_line = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
-  const std::size_t line_index = static_cast<std::size_t>(next_line - line_starts_.begin()) - 1;
-  int column = 1;
-  for (std::size_t i = line_starts_[line_index]; i < offset; ++i) {
-    // UTF-8 continuation bytes (10xxxxxx) do not start a character.
-    if ((static_cast<unsigned char>(text_[i]) & 0xC0u) != 0x80u) ++column;
-  }
-  return FileLocation{path_, static_cast<int>(line_index) + 1, column};
+  return urbanray::location_at(path_, text_, line_starts_, offset);
 }
 
 FileLocation XmlFile::location_of(const pugi::xml_node& node) const {

@@ -10,6 +10,7 @@
 #include "core/angles.h"
 #include "core/check.h"
 #include "core/input_error.h"
+#include "core/plane_axes.h"
 #include "materials/building_type_registry.h"
 #include "mesh/patch_grid.h"
 #include "mesh/polygon.h"
@@ -117,10 +118,7 @@ std::optional<PlaneOutline> plane_outline(const std::vector<Vec3>& outer,
   const double twice_area = length(newell);
   if (!(twice_area > 0.0) || !std::isfinite(twice_area)) return std::nullopt;
   const Vec3 normal = newell / twice_area;
-  const Vec3 horizontal = cross(kUp, normal);
-  // |n_z| ~ 1: cross(z, n) vanishes and the surface counts as horizontal.
-  const Vec3 u_axis = length(horizontal) < 1e-9 ? kEast : normalize(horizontal);
-  const Vec3 v_axis = cross(normal, u_axis);
+  const auto [u_axis, v_axis] = plane_axes(normal);
 
   const Vec3 anchor = outer.front();
   double offset_m = 0.0;
@@ -176,6 +174,12 @@ Face free_face(const scene::Surface& surface, std::uint32_t surface_index) {
 
 // Floors of a hull that lie on the ground (within this height) touch it and are no faces.
 constexpr double kFloorOnGround_m = 0.01;
+bool is_floor_on_ground(const scene::HullPolygon& polygon) {
+  if (polygon.kind != scene::HullSurfaceKind::floor) return false;
+  double highest_m = -std::numeric_limits<double>::infinity();
+  for (const Vec3& p : polygon.outer_m) highest_m = std::max(highest_m, p.z);
+  return highest_m <= kFloorOnGround_m;
+}
 // Walls of a hull whose normal is within this of horizontal (|n_z| below it) carry windows.
 constexpr double kWindowedWallMaxNormalZ = 0.05;
 
@@ -185,11 +189,7 @@ constexpr double kWindowedWallMaxNormalZ = 0.05;
 void add_hull_faces(const scene::Scene& scene, const scene::Building& building,
                     std::vector<Face>& faces) {
   for (const scene::HullPolygon& polygon : building.hull) {
-    if (polygon.kind == scene::HullSurfaceKind::floor && scene.ground) {
-      double highest_m = -std::numeric_limits<double>::infinity();
-      for (const Vec3& p : polygon.outer_m) highest_m = std::max(highest_m, p.z);
-      if (highest_m <= kFloorOnGround_m) continue;
-    }
+    if (scene.ground && is_floor_on_ground(polygon)) continue;
     std::optional<PlaneOutline> plane = plane_outline(polygon.outer_m, polygon.holes_m);
     UR_CHECK(plane.has_value(), "hull polygons have an area (checked when imported)");
     Face face;
@@ -254,10 +254,7 @@ Face ground_face(const scene::Scene& scene) {
       continue;
     }
     for (const scene::HullPolygon& polygon : building.hull) {
-      if (polygon.kind != scene::HullSurfaceKind::floor) continue;
-      double highest_m = -std::numeric_limits<double>::infinity();
-      for (const Vec3& p : polygon.outer_m) highest_m = std::max(highest_m, p.z);
-      if (highest_m > kFloorOnGround_m) continue;
+      if (!is_floor_on_ground(polygon)) continue;
       exclude(flat(polygon.outer_m), region);
       for (const auto& hole : polygon.holes_m) exclude(flat(hole), region);
       ++region;

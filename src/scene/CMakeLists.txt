@@ -36,6 +36,7 @@ urbanray_module(scene
     raster_buildings.cpp
     raster_scene.cpp
     city_import.cpp
+    referenced_file.cpp
     local_origin.cpp
     geographic_position.cpp
   PUBLIC_DEPS urbanray::core urbanray::materials urbanray::sky

@@ -120,6 +120,12 @@ std::vector<Building> city_buildings(const CityModelDescription& city, int first
   return buildings;
 }
 
+int next_free_building_id(const std::vector<Building>& buildings) {
+  int next = 1;
+  for (const Building& building : buildings) next = std::max(next, building.id + 1);
+  return next;
+}
+
 Ground ground_around(const std::vector<Building>& buildings, const FileLocation& where) {
   Ground ground;
   ground.where = where;

@@ -20,6 +20,9 @@ namespace urbanray::scene {
 std::vector<Building> city_buildings(const CityModelDescription& city, int first_id,
                                      std::vector<std::string>* warnings);
 
+// The first id after every building's: where the buildings a model or raster adds start.
+int next_free_building_id(const std::vector<Building>& buildings);
+
 // The ground a model given without a <ground> stands on: the buildings' bounding box with
 // a margin of the tallest building's height on every side, at z = 0.
 Ground ground_around(const std::vector<Building>& buildings, const FileLocation& where);

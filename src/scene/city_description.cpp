@@ -8,6 +8,7 @@
 #include "scene/cityjson_reader.h"
 #include "scene/input_kind.h"
 #include "scene/obj_reader.h"
+#include "scene/referenced_file.h"
 
 namespace urbanray::scene {
 
@@ -30,12 +31,7 @@ void append_city_models(SceneDescription& description, std::vector<std::string>&
       throw InputError(city.file.where, city.file.label + ": file must name a city model");
     }
     const std::filesystem::path resolved =
-        std::filesystem::path(description.path).parent_path() / city.file.value;
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(resolved, error)) {
-      throw InputError(city.file.where,
-                       city.file.label + ": city model file not found: " + resolved.string());
-    }
+        referenced_file(description.path, city.file, "city model file");
     CityModelOptions options;
     if (city.lod) options.lod = city.lod->value;
     if (city.up) {

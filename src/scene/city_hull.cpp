@@ -6,6 +6,7 @@
 
 #include "core/angles.h"
 #include "core/planar_region.h"
+#include "core/plane_axes.h"
 #include "scene/footprint.h"
 #include "scene/planar_polygon.h"
 
@@ -18,16 +19,13 @@ void note_id(std::vector<std::string>& ids, const std::string& id) {
   if (ids.size() < kIdsNamed && (ids.empty() || ids.back() != id)) ids.push_back(id);
 }
 
-// A plane's frame: normal n, u = normalize(cross(z, n)) (east when horizontal), v = cross(n, u),
-// origin a point of the plane; right-handed, so counter-clockwise in (u, v) is counter-
-// clockwise seen from the side n points to.
+// A plane's frame: the axes of core/plane_axes.h and a point of the plane as origin.
 struct PlaneFrame {
   Vec3 origin, u, v, n;
 
   static PlaneFrame through(const Vec3& origin, const Vec3& unit_normal) {
-    const Vec3 horizontal = cross(Vec3{0, 0, 1}, unit_normal);
-    const Vec3 u = length(horizontal) < 1e-9 ? Vec3{1, 0, 0} : normalize(horizontal);
-    return {origin, u, cross(unit_normal, u), unit_normal};
+    const PlaneAxes axes = plane_axes(unit_normal);
+    return {origin, axes.u, axes.v, unit_normal};
   }
   Vec2 to_plane(const Vec3& p) const {
     const Vec3 d = p - origin;

@@ -16,13 +16,10 @@
 #include "scene/obj_reader.h"
 #include "scene/raster_buildings.h"
 #include "scene/scene_loader.h"
+#include "scene/xml_attribute_writing.h"
 
 namespace urbanray::scene {
 namespace {
-
-void set_number(pugi::xml_node node, const char* attribute, double value) {
-  node.append_attribute(attribute).set_value(format_number(value).c_str());
-}
 
 // A path as the scene file names it: relative to the scene's folder.
 std::string relative_to(const std::filesystem::path& file, const std::filesystem::path& scene) {

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "core/input_error.h"
+#include "core/number_parsing.h"
 #include "core/xml_file.h"
 #include "scene/city_hull.h"
 #include "scene/input_kind.h"
@@ -168,13 +169,7 @@ class Reader {
     }
     return "";
   }
-  static std::optional<double> number(const std::string& text) {
-    try {
-      return text.empty() ? std::nullopt : std::optional<double>(std::stod(text));
-    } catch (...) {
-      return std::nullopt;
-    }
-  }
+  static std::optional<double> number(const std::string& text) { return parse_finite_double(text); }
   static BuildingAttributes attributes_of(const CityObject& object) {
     BuildingAttributes a;
     a.source_id = object.getId();

@@ -10,9 +10,11 @@
 #include <functional>
 #include <map>
 #include <optional>
-#include <sstream>
 
 #include "core/input_error.h"
+#include "core/number_format.h"
+#include "core/number_parsing.h"
+#include "core/text_location.h"
 #include "scene/city_hull.h"
 #include "scene/input_kind.h"
 
@@ -23,16 +25,7 @@ using nlohmann::json;
 
 FileLocation location_at_offset(const std::string& path, const std::string& text,
                                 std::size_t offset) {
-  int line = 1, column = 1;
-  for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return FileLocation{path, line, column};
+  return location_at(path, text, line_starts_of(text), offset);
 }
 
 // Where an object is written: its id's first appearance as a key (nlohmann-json keeps no
@@ -81,21 +74,11 @@ std::string lod_text(const json& geometry) {
   const auto it = geometry.find("lod");
   if (it == geometry.end()) return "";
   if (it->is_string()) return it->get<std::string>();
-  if (it->is_number()) {
-    std::ostringstream text;
-    text << it->get<double>();
-    return text.str();
-  }
+  if (it->is_number()) return format_number(it->get<double>());
   return "";
 }
 
-double lod_value(const std::string& lod) {
-  try {
-    return std::stod(lod);
-  } catch (...) {
-    return -1.0;
-  }
-}
+double lod_value(const std::string& lod) { return parse_finite_double(lod).value_or(-1.0); }
 
 // Whether a geometry's LoD is the one asked for: equal, or of its family ("2" takes "2.2").
 bool lod_matches(const std::string& lod, const std::string& wanted) {
@@ -206,12 +189,7 @@ class Reader {
       const auto it = a.find(key);
       if (it == a.end()) return std::nullopt;
       if (it->is_number()) return it->get<double>();
-      if (it->is_string()) {
-        try {
-          return std::stod(it->get<std::string>());
-        } catch (...) {
-        }
-      }
+      if (it->is_string()) return parse_finite_double(it->get<std::string>());
       return std::nullopt;
     };
     attributes.function = text("function");

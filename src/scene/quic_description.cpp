@@ -10,6 +10,7 @@
 #include "materials/material_catalog.h"
 #include "scene/building_builder.h"
 #include "scene/city_buildings.h"
+#include "scene/referenced_file.h"
 
 namespace urbanray::scene {
 namespace {
@@ -97,12 +98,7 @@ void append_quic_buildings(SceneDescription& description, std::vector<std::strin
     throw InputError(quic.where, quic.label + ": quic must name a QU_buildings.inp file");
   }
   const std::filesystem::path resolved =
-      std::filesystem::path(description.path).parent_path() / quic.value;
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(resolved, error)) {
-    throw InputError(quic.where,
-                     quic.label + ": QUIC buildings file not found: " + resolved.string());
-  }
+      referenced_file(description.path, quic, "QUIC buildings file");
   const QuicBuildingsFile file = read_quic_buildings(resolved);
   for (BuildingDescription& building : quic_building_descriptions(file)) {
     description.buildings->buildings.push_back(std::move(building));

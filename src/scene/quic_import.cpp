@@ -11,13 +11,10 @@
 #include "scene/number_parsing.h"
 #include "scene/quic_buildings_file.h"
 #include "scene/quic_description.h"
+#include "scene/xml_attribute_writing.h"
 
 namespace urbanray::scene {
 namespace {
-
-void set_number(pugi::xml_node node, const char* attribute, double value) {
-  node.append_attribute(attribute).set_value(format_number(value).c_str());
-}
 
 void set_text(pugi::xml_node node, const char* attribute, std::string_view value) {
   node.append_attribute(attribute).set_value(std::string(value).c_str());

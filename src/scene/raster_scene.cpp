@@ -7,21 +7,18 @@
 
 #include "core/input_error.h"
 #include "materials/material_catalog.h"
+#include "scene/city_buildings.h"
 #include "scene/material_lookup.h"
 #include "scene/raster_buildings.h"
+#include "scene/referenced_file.h"
 
 namespace urbanray::scene {
 namespace {
 
 RasterGrid read_named(const SceneDescription& description, const Located<std::string>& name) {
   if (name.value.empty()) throw InputError(name.where, name.label + ": expected a raster file");
-  const std::filesystem::path path =
-      std::filesystem::path(description.path).parent_path() / name.value;
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
-    throw InputError(name.where, name.label + ": raster file not found: " + path.string());
-  }
-  return read_raster(path, name.where, name.label);
+  return read_raster(referenced_file(description.path, name, "raster file"), name.where,
+                     name.label);
 }
 
 void require_same_grid(const RasterGrid& reference, const RasterGrid& grid,
@@ -76,11 +73,10 @@ void add_raster_buildings(const SceneDescription& description, Scene& scene,
       }
       options.height_step_m = raster.height_step_m->value;
     }
-    int next_id = 1;
-    for (const Building& b : scene.buildings) next_id = std::max(next_id, b.id + 1);
     RasterBuildingReport report;
-    std::vector<Building> buildings = raster_buildings(
-        dsm, dem, land_cover ? &*land_cover : nullptr, options, next_id, raster.where, report);
+    std::vector<Building> buildings =
+        raster_buildings(dsm, dem, land_cover ? &*land_cover : nullptr, options,
+                         next_free_building_id(scene.buildings), raster.where, report);
     for (Building& building : buildings) scene.buildings.push_back(std::move(building));
     adopt_crs(scene, dsm, raster.where, raster.label);
     if (!scene.ground) {

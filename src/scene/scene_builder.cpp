@@ -305,8 +305,7 @@ std::vector<Sensor> build_sensors(const std::vector<SensorDescription>& descript
 void add_city_buildings(const SceneDescription& description, Scene& scene,
                         std::vector<std::string>* warnings) {
   if (!description.buildings || description.buildings->cities.empty()) return;
-  int next_id = 1;
-  for (const Building& building : scene.buildings) next_id = std::max(next_id, building.id + 1);
+  int next_id = next_free_building_id(scene.buildings);
   const CityModelDescription* crs_source = nullptr;
   for (const CityModelDescription& city : description.buildings->cities) {
     std::vector<Building> buildings = city_buildings(city, next_id, warnings);

@@ -5,6 +5,7 @@
 
 #include "core/input_error.h"
 #include "scene/number_parsing.h"
+#include "scene/referenced_file.h"
 
 namespace urbanray::scene {
 namespace {
@@ -117,10 +118,7 @@ sky::WeatherSource build_weather(const WeatherDescription& description,
                      "clear_sky=\"true\"");
   }
   source.kind = description.epw ? sky::WeatherSourceKind::epw : sky::WeatherSourceKind::umep;
-  source.file = std::filesystem::path(scene_path).parent_path() / file.value;
-  if (!std::filesystem::is_regular_file(source.file)) {
-    throw InputError(file.where, file.label + ": weather file not found: " + source.file.string());
-  }
+  source.file = referenced_file(scene_path, file, "weather file");
   return source;
 }
 
