@@ -39,12 +39,12 @@ void add_import_command(CLI::App& app, CommandAction& action) {
     std::string output_path;
     std::string up = "z";
   };
-  const auto add_city = [&](const char* name, const char* what, scene::CityImportFormat format) {
+  const auto add_city = [&](const char* name, const char* what, scene::CityModelFormat format) {
     auto city_options = std::make_shared<CityOptions>();
     auto* command = import->add_subcommand(name, what);
     command->add_option("model", city_options->model_path, "The model file")->required();
     command->add_option("-o,--output", city_options->output_path, "Scene XML to write")->required();
-    if (format == scene::CityImportFormat::obj) {
+    if (format == scene::CityModelFormat::obj) {
       command->add_option("--up", city_options->up, "The axis that points up in the file")
           ->check(CLI::IsMember({"z", "y"}));
     }
@@ -60,11 +60,11 @@ void add_import_command(CLI::App& app, CommandAction& action) {
   };
   add_city("cityjson",
            "Write a scene XML for a CityJSON model (1.0, 1.1, 2.0, CityJSONSeq, zipped)",
-           scene::CityImportFormat::city_json);
+           scene::CityModelFormat::city_json);
   add_city("citygml", "Write a scene XML for a CityGML model (1.0, 2.0)",
-           scene::CityImportFormat::city_gml);
+           scene::CityModelFormat::city_gml);
   add_city("obj", "Write a scene XML for an OBJ model (objects or groups as buildings)",
-           scene::CityImportFormat::obj);
+           scene::CityModelFormat::obj);
 
   // Rasters: DSM and DEM, optionally land cover and canopy.
   struct RasterOptions {

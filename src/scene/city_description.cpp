@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/check.h"
 #include "core/input_error.h"
 #include "core/text_file.h"
 #include "scene/citygml_reader.h"
@@ -12,16 +13,37 @@
 
 namespace urbanray::scene {
 
-CityModel read_city_model(const std::string& path, const std::string& bytes,
+std::string_view city_model_format_name(CityModelFormat format) {
+  switch (format) {
+    case CityModelFormat::city_json: return "CityJSON";
+    case CityModelFormat::city_gml: return "CityGML";
+    case CityModelFormat::obj: return "OBJ";
+  }
+  return "";
+}
+
+std::optional<CityModelFormat> city_model_format(const std::string& text) {
+  if (is_city_json(text)) return CityModelFormat::city_json;
+  if (is_city_gml(text)) return CityModelFormat::city_gml;
+  if (is_obj(text)) return CityModelFormat::obj;
+  return std::nullopt;
+}
+
+std::string not_a_city_model(const std::string& text) {
+  return "not a city model urbanray reads: the file looks like " + input_kind(text) +
+         "; city models are CityJSON 1.0, 1.1, 2.0 and CityJSONSeq (also zipped), CityGML 1.0 "
+         "and 2.0, and OBJ";
+}
+
+CityModel read_city_model(const std::string& path, const std::string& text, CityModelFormat format,
                           const CityModelOptions& options, std::vector<std::string>& warnings) {
-  const std::string text = city_model_text(path, bytes);
-  if (is_city_json(text)) return read_city_json(path, text, options, warnings);
-  if (is_city_gml(text)) return read_city_gml(path, text, options, warnings);
-  if (is_obj(text)) return read_obj(path, text, options, warnings);
-  throw InputError(FileLocation{path, 1, 1},
-                   "not a city model urbanray reads: the file looks like " + input_kind(text) +
-                       "; city models are CityJSON 1.0, 1.1, 2.0 and CityJSONSeq (also zipped) "
-                       "CityGML 1.0 and 2.0, and OBJ");
+  switch (format) {
+    case CityModelFormat::city_json: return read_city_json(path, text, options, warnings);
+    case CityModelFormat::city_gml: return read_city_gml(path, text, options, warnings);
+    case CityModelFormat::obj: return read_obj(path, text, options, warnings);
+  }
+  UR_CHECK(false, "every city-model format has a reader");
+  return {};
 }
 
 void append_city_models(SceneDescription& description, std::vector<std::string>& warnings) {
@@ -42,16 +64,14 @@ void append_city_models(SceneDescription& description, std::vector<std::string>&
       }
       options.up_axis = city.up->value.front();
     }
-    try {
-      city.model = read_city_model(resolved.string(), read_text_file(resolved, "city model"),
-                                   options, warnings);
-    } catch (const InputError& failure) {
-      // Not a model at all: said at the <city> element; the model's own errors stay at their
-      // line in the model.
-      if (failure.message().rfind("not a city model", 0) != 0) throw;
+    const std::string text =
+        city_model_text(resolved.string(), read_text_file(resolved, "city model"));
+    const std::optional<CityModelFormat> format = city_model_format(text);
+    if (!format) {
       throw InputError(city.file.where,
-                       city.file.label + ": " + resolved.string() + ": " + failure.message());
+                       city.file.label + ": " + resolved.string() + ": " + not_a_city_model(text));
     }
+    city.model = read_city_model(resolved.string(), text, *format, options, warnings);
   }
 }
 

@@ -2,7 +2,10 @@
 // descriptions, and a model given alone as a whole scene (its buildings, a ground around them).
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scene/city_model.h"
@@ -11,10 +14,20 @@
 
 namespace urbanray::scene {
 
-// The model in `bytes` (a file's content) by its format: CityJSON or CityJSONSeq (also
-// zipped), CityGML, OBJ. InputError at path:1:1 "not a city model urbanray reads: ..."
-// otherwise.
-CityModel read_city_model(const std::string& path, const std::string& bytes,
+// The city-model formats urbanray reads.
+enum class CityModelFormat : std::uint8_t { city_json, city_gml, obj };
+std::string_view city_model_format_name(CityModelFormat format);  // "CityJSON"
+
+// The format of a model's text (city_model_text's: a zip already opened), by its content;
+// nullopt for any other file.
+std::optional<CityModelFormat> city_model_format(const std::string& text);
+
+// "not a city model urbanray reads: the file looks like ...; city models are ...", for a
+// text city_model_format does not know.
+std::string not_a_city_model(const std::string& text);
+
+// The model in `text`, read by the reader of `format`.
+CityModel read_city_model(const std::string& path, const std::string& text, CityModelFormat format,
                           const CityModelOptions& options, std::vector<std::string>& warnings);
 
 // Reads the model each <buildings><city file="..."> names (relative to the scene file) into

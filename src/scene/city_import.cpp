@@ -10,10 +10,8 @@
 #include "core/text_file.h"
 #include "materials/material_catalog.h"
 #include "scene/city_description.h"
-#include "scene/citygml_reader.h"
 #include "scene/cityjson_reader.h"
 #include "scene/input_kind.h"
-#include "scene/obj_reader.h"
 #include "scene/raster_buildings.h"
 #include "scene/scene_loader.h"
 #include "scene/xml_attribute_writing.h"
@@ -105,27 +103,15 @@ pugi::xml_node start_scene(pugi::xml_document& document, const std::string& name
   return scene;
 }
 
-const char* format_name(CityImportFormat format) {
-  switch (format) {
-    case CityImportFormat::city_json: return "CityJSON";
-    case CityImportFormat::city_gml: return "CityGML";
-    case CityImportFormat::obj: return "OBJ";
-  }
-  return "";
-}
-
 }  // namespace
 
-std::string import_city_as_scene_xml(const std::filesystem::path& model, CityImportFormat format,
+std::string import_city_as_scene_xml(const std::filesystem::path& model, CityModelFormat format,
                                      const std::filesystem::path& scene_path, char obj_up_axis) {
   const std::string text = city_model_text(model.string(), read_text_file(model, "city model"));
-  const bool matches = (format == CityImportFormat::city_json && is_city_json(text)) ||
-                       (format == CityImportFormat::city_gml && is_city_gml(text)) ||
-                       (format == CityImportFormat::obj && is_obj(text));
-  if (!matches) {
+  if (city_model_format(text) != format) {
     throw InputError(FileLocation{model.string(), 1, 1},
-                     std::string("not a ") + format_name(format) + " model: the file looks like " +
-                         input_kind(text));
+                     "not a " + std::string(city_model_format_name(format)) +
+                         " model: the file looks like " + input_kind(text));
   }
   std::string name = model.filename().string();
   name = name.substr(0, name.find('.'));
@@ -136,7 +122,7 @@ std::string import_city_as_scene_xml(const std::filesystem::path& model, CityImp
   const materials::MaterialCatalog& catalog = materials::MaterialCatalog::builtin();
   city.append_attribute("material").set_value(catalog.name(catalog.default_wall()).data());
   city.append_attribute("roof_material").set_value(catalog.name(catalog.default_roof()).data());
-  if (format == CityImportFormat::obj) {
+  if (format == CityModelFormat::obj) {
     city.append_attribute("up").set_value(std::string(1, obj_up_axis).c_str());
   }
   return completed(document, scene_path);

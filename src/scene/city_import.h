@@ -9,13 +9,13 @@
 #include <optional>
 #include <string>
 
-namespace urbanray::scene {
+#include "scene/city_description.h"
 
-enum class CityImportFormat { city_json, city_gml, obj };
+namespace urbanray::scene {
 
 // The scene text for the model, to be written at `scene_path`. Throws InputError when the
 // model is not of `format` or does not load.
-std::string import_city_as_scene_xml(const std::filesystem::path& model, CityImportFormat format,
+std::string import_city_as_scene_xml(const std::filesystem::path& model, CityModelFormat format,
                                      const std::filesystem::path& scene_path,
                                      char obj_up_axis = 'z');
 

@@ -120,10 +120,8 @@ class Reader {
   }
 
   // Buildings libcitygml gave no geometry: LoD0 footprints with their roof edges, extruded.
-  void read_lod0(const std::string& text) {
+  void read_lod0(const pugi::xml_document& document) {
     if (lod0_pending_.empty()) return;
-    pugi::xml_document document;
-    if (!document.load_buffer(text.data(), text.size())) return;
     std::map<std::string, pugi::xml_node> by_id;
     for (const pugi::xpath_node& node : document.select_nodes("//*[@gml:id]")) {
       by_id.emplace(node.node().attribute("gml:id").value(), node.node());
@@ -331,9 +329,9 @@ bool is_city_gml(const std::string& text) { return input_format(text) == InputFo
 
 CityModel read_city_gml(const std::string& path, const std::string& text,
                         const CityModelOptions& options, std::vector<std::string>& warnings) {
-  // Step 1: well-formed XML, else the error at its line and column (pugixml).
-  const XmlFile checked(path, text);
-  (void)checked;
+  // Step 1: well-formed XML, else the error at its line and column (pugixml); the parsed
+  // document also gives the LoD0 geometry libcitygml does not read.
+  const XmlFile document(path, text);
 
   // Step 2: libcitygml's model (no tessellation: urbanray cleans the polygons itself).
   citygml::ParserParams params;
@@ -360,7 +358,7 @@ CityModel read_city_gml(const std::string& path, const std::string& text,
   for (unsigned i = 0; i < city->getNumRootCityObjects(); ++i) {
     reader.read(city->getRootCityObject(i), "");
   }
-  reader.read_lod0(text);
+  reader.read_lod0(document.document());
   reader.finish(path, warnings);
   for (std::string& warning : repair_warnings(model)) warnings.push_back(std::move(warning));
   return model;

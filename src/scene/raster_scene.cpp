@@ -59,20 +59,15 @@ void add_raster_buildings(const SceneDescription& description, Scene& scene,
       require_same_grid(dsm, *land_cover, *raster.landcover);
     }
     RasterBuildingOptions options;
-    if (raster.min_height_m) {
-      if (!(raster.min_height_m->value > 0)) {
-        throw InputError(raster.min_height_m->where,
-                         raster.min_height_m->label + ": expected a positive number of metres");
+    auto positive_metres = [](const std::optional<Located<double>>& value, double& into) {
+      if (!value) return;
+      if (!(value->value > 0)) {
+        throw InputError(value->where, value->label + ": expected a positive number of metres");
       }
-      options.min_height_m = raster.min_height_m->value;
-    }
-    if (raster.height_step_m) {
-      if (!(raster.height_step_m->value > 0)) {
-        throw InputError(raster.height_step_m->where,
-                         raster.height_step_m->label + ": expected a positive number of metres");
-      }
-      options.height_step_m = raster.height_step_m->value;
-    }
+      into = value->value;
+    };
+    positive_metres(raster.min_height_m, options.min_height_m);
+    positive_metres(raster.height_step_m, options.height_step_m);
     RasterBuildingReport report;
     std::vector<Building> buildings =
         raster_buildings(dsm, dem, land_cover ? &*land_cover : nullptr, options,

@@ -21,7 +21,7 @@ TEST(CityImport, TheSmallCitysSceneLoadsIntoTheModelsBuildings) {
       std::filesystem::temp_directory_path() / "urbanray-city-import" / "scenes";
   std::filesystem::create_directories(folder);
   const std::filesystem::path scene_path = folder / "small-city.xml";
-  const std::string text = import_city_as_scene_xml(model, CityImportFormat::city_json, scene_path);
+  const std::string text = import_city_as_scene_xml(model, CityModelFormat::city_json, scene_path);
   write_file_atomically(scene_path, text);
   EXPECT_NE(text.find("<city file=\""), std::string::npos) << text;
   EXPECT_NE(text.find("<location latitude_deg=\"57.69"), std::string::npos) << text;
@@ -43,7 +43,7 @@ TEST(CityImport, TheSmallCitysSceneLoadsIntoTheModelsBuildings) {
 TEST(CityImport, AModelOfAnotherFormatIsRefusedSayingWhatItLooksLike) {
   const std::filesystem::path model = URBANRAY_EXAMPLES_DIR "/small-city/small-city.city.json";
   try {
-    import_city_as_scene_xml(model, CityImportFormat::city_gml, "scene.xml");
+    import_city_as_scene_xml(model, CityModelFormat::city_gml, "scene.xml");
     FAIL() << "imported";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("not a CityGML model: the file looks like a CityJSON"),
