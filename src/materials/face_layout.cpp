@@ -55,21 +55,23 @@ FaceLayout FaceLayout::uniform(MaterialId material) {
   return layout;
 }
 
-std::optional<MaterialId> MaterialGrid::at(Vec2 face_uv_m) const {
-  const double column = std::floor((face_uv_m.x - origin_m.x) / cell_m.x);
-  const double row = std::floor((face_uv_m.y - origin_m.y) / cell_m.y);
+std::optional<MaterialId> MaterialGrid::at(Vec2 point_m) const {
+  const double column = std::floor((point_m.x - origin_m.x) / cell_m.x);
+  const double row = std::floor((point_m.y - origin_m.y) / cell_m.y);
   if (!(column >= 0 && row >= 0 && column < columns && row < rows)) return std::nullopt;
   return cells[static_cast<std::size_t>(row) * static_cast<std::size_t>(columns) +
                static_cast<std::size_t>(column)];
 }
 
-FaceLayout FaceLayout::gridded(std::shared_ptr<const MaterialGrid> grid, MaterialId base_material) {
+FaceLayout FaceLayout::gridded(std::shared_ptr<const MaterialGrid> grid, GridPlacement placement,
+                               MaterialId base_material) {
   UR_CHECK(grid != nullptr && grid->cell_m.x > 0 && grid->cell_m.y > 0, "a grid has cells");
   UR_CHECK_EQ(grid->cells.size(),
               static_cast<std::size_t>(grid->rows) * static_cast<std::size_t>(grid->columns),
               "one material per cell");
   FaceLayout layout;
   layout.grid_ = std::move(grid);
+  layout.placement_ = placement;
   layout.base_material_ = base_material;
   return layout;
 }
@@ -151,7 +153,8 @@ FaceLayout::SkinSample FaceLayout::skin_at(Vec2 face_uv_m) const {
 
 LayoutSample FaceLayout::at(Vec2 face_uv_m) const {
   if (grid_ != nullptr) {
-    return LayoutSample{grid_->at(face_uv_m).value_or(base_material_), Skin::base, face_uv_m};
+    return LayoutSample{grid_->at(placement_.grid_point(face_uv_m)).value_or(base_material_),
+                        Skin::base, face_uv_m};
   }
   const SkinSample sample = skin_at(face_uv_m);
   if (sample.skin == Skin::base) return LayoutSample{base_material_, Skin::base, sample.texture_st};

@@ -37,16 +37,31 @@ struct WindowRect {
   Vec2 max_m;
 };
 
-// Materials on a regular grid in face coordinates: a land-cover raster on the ground, one
-// material per cell. Points outside the grid are the layout's base material.
+// Materials on a regular grid seen from above: a land-cover raster on the ground, one
+// material per cell, in the scene's (x, y). Points outside the grid are the layout's base
+// material.
 struct MaterialGrid {
-  Vec2 origin_m;  // face coordinates of the grid's (min u, min v) corner
-  Vec2 cell_m;    // cell size along u and v, > 0
+  Vec2 origin_m;  // (x, y) of the grid's (min x, min y) corner
+  Vec2 cell_m;    // cell size along x and y, > 0
   int columns = 0;
-  int rows = 0;                   // row 0 at min v
+  int rows = 0;                   // row 0 at min y
   std::vector<MaterialId> cells;  // row-major, rows * columns
 
-  std::optional<MaterialId> at(Vec2 face_uv_m) const;
+  std::optional<MaterialId> at(Vec2 point_m) const;
+};
+
+// Where a face lies over a material grid: face point (u, v) is above the grid point
+// origin_m + u * u_axis + v * v_axis (the face's frame seen from above; a sloping ground
+// face's axes are shorter than 1 seen from above).
+struct GridPlacement {
+  Vec2 origin_m;
+  Vec2 u_axis{1.0, 0.0};
+  Vec2 v_axis{0.0, 1.0};
+
+  Vec2 grid_point(Vec2 face_uv_m) const {
+    return {origin_m.x + face_uv_m.x * u_axis.x + face_uv_m.y * v_axis.x,
+            origin_m.y + face_uv_m.x * u_axis.y + face_uv_m.y * v_axis.y};
+  }
 };
 
 class FaceLayout {
@@ -62,7 +77,8 @@ class FaceLayout {
                              std::optional<MaterialId> base_material = std::nullopt);
 
   // A face whose material comes from a grid (land cover), base_material outside it.
-  static FaceLayout gridded(std::shared_ptr<const MaterialGrid> grid, MaterialId base_material);
+  static FaceLayout gridded(std::shared_ptr<const MaterialGrid> grid, GridPlacement placement,
+                            MaterialId base_material);
 
   // Which material, and which texture coordinates, at face point uv (metres).
   LayoutSample at(Vec2 face_uv_m) const;
@@ -88,6 +104,7 @@ class FaceLayout {
  private:
   const BuildingType* type_ = nullptr;
   std::shared_ptr<const MaterialGrid> grid_;
+  GridPlacement placement_;
   MaterialId base_material_;
   int windows_per_floor_ = 0;
   int floors_ = 0;

@@ -11,6 +11,7 @@ urbanray_module(mesh
     element.cpp
     merged_primitives.cpp
     shared_walls.cpp
+    terrain_pieces.cpp
   PUBLIC_DEPS urbanray::core urbanray::materials urbanray::scene
   PRIVATE_DEPS TBB::tbb
 )

@@ -10,11 +10,13 @@
 #include "core/angles.h"
 #include "core/check.h"
 #include "core/input_error.h"
+#include "core/planar_region.h"
 #include "core/plane_axes.h"
 #include "materials/building_type_registry.h"
 #include "mesh/patch_grid.h"
 #include "mesh/polygon.h"
 #include "mesh/slab_decomposition.h"
+#include "mesh/terrain_pieces.h"
 
 namespace urbanray::mesh {
 namespace {
@@ -45,9 +47,41 @@ std::vector<Vec2> rectangle(Vec2 extent) {
   return {{0.0, 0.0}, {extent.x, 0.0}, {extent.x, extent.y}, {0.0, extent.y}};
 }
 
+const scene::Terrain* terrain_of(const scene::Scene& scene) {
+  return scene.ground ? scene.ground->terrain.get() : nullptr;
+}
+
+// The bottom edge of a wall from a to b of a building standing on a terrain: the terrain's
+// height above the base at points every half terrain spacing (exact for the terrain's planar
+// triangles up to that step), as face coordinates (u, v), from u = 0 to u = length. Heights
+// are kept below the wall's top; none when the terrain is flat along the whole wall.
+std::optional<std::vector<Vec2>> terrain_profile(const scene::Terrain& terrain,
+                                                 const scene::Building& building, Vec2 a, Vec2 b,
+                                                 double length_m) {
+  const double step_m = 0.5 * terrain.spacing_m();
+  const int steps = std::max(1, static_cast<int>(std::ceil(length_m / step_m)));
+  std::vector<Vec2> profile;
+  profile.reserve(static_cast<std::size_t>(steps) + 1);
+  bool flat = true;
+  for (int k = 0; k <= steps; ++k) {
+    const double s = static_cast<double>(k) / steps;
+    const double above_m =
+        terrain.height_at({a.x + (b.x - a.x) * s, a.y + (b.y - a.y) * s}).value_or(0.0) -
+        building.base_height_m;
+    // A wall is at least a millimetre tall everywhere, so its outline stays simple.
+    const double v_m = std::clamp(above_m, 0.0, building.height_m - 1e-3);
+    if (v_m > 1e-9) flat = false;
+    profile.push_back({length_m * s, v_m});
+  }
+  if (flat) return std::nullopt;
+  return profile;
+}
+
 // A wall over footprint edge a -> b: u along the edge, v up, normal = cross(u, v), which
-// points out of a counter-clockwise footprint (to the right of a -> b seen from above).
-Face wall_face(const scene::Building& building, Vec2 a, Vec2 b) {
+// points out of a counter-clockwise footprint (to the right of a -> b seen from above). On a
+// terrain its bottom follows the ground (terrain_profile).
+Face wall_face(const scene::Building& building, Vec2 a, Vec2 b,
+               const scene::Terrain* terrain = nullptr) {
   const Vec2 along = b - a;
   const double length_m = length(along);
   Face face;
@@ -59,8 +93,20 @@ Face wall_face(const scene::Building& building, Vec2 a, Vec2 b) {
   face.frame.normal = cross(face.frame.u_axis, face.frame.v_axis);
   face.frame.origin = {a.x, a.y, building.base_height_m};
   face.extent_m = {length_m, building.height_m};
-  face.outline.included.push_back(rectangle(face.extent_m));
-  face.area_m2 = length_m * building.height_m;
+  std::optional<std::vector<Vec2>> bottom;
+  if (terrain != nullptr && building.base_height_m == building.ground_height_m) {
+    bottom = terrain_profile(*terrain, building, a, b, length_m);
+  }
+  if (!bottom) {
+    face.outline.included.push_back(rectangle(face.extent_m));
+    face.area_m2 = length_m * building.height_m;
+    return face;
+  }
+  std::vector<Vec2> ring = std::move(*bottom);
+  ring.push_back({length_m, building.height_m});
+  ring.push_back({0.0, building.height_m});
+  face.area_m2 = std::abs(signed_area(ring));
+  face.outline.included.push_back(std::move(ring));
   return face;
 }
 
@@ -174,8 +220,20 @@ Face free_face(const scene::Surface& surface, std::uint32_t surface_index) {
 
 // Floors of a hull that lie on the ground (within this height) touch it and are no faces.
 constexpr double kFloorOnGround_m = 0.01;
-bool is_floor_on_ground(const scene::HullPolygon& polygon) {
-  if (polygon.kind != scene::HullSurfaceKind::floor) return false;
+// On a terrain, a floor lies on the ground when none of its vertices is farther above the
+// terrain beneath it than this: a model's ground surface and the terrain are measured apart
+// (the building's footprint height and the relief, often by centimetres to decimetres),
+// while the lowest floors that are not on the ground - passages, overhangs - are storeys up.
+constexpr double kFloorOnTerrain_m = 0.5;
+bool is_floor_on_ground(const scene::Scene& scene, const scene::HullPolygon& polygon) {
+  if (!scene.ground || polygon.kind != scene::HullSurfaceKind::floor) return false;
+  if (const scene::Terrain* terrain = terrain_of(scene)) {
+    for (const Vec3& p : polygon.outer_m) {
+      const std::optional<double> ground_m = terrain->height_at({p.x, p.y});
+      if (!ground_m || p.z > *ground_m + kFloorOnTerrain_m) return false;
+    }
+    return true;
+  }
   double highest_m = -std::numeric_limits<double>::infinity();
   for (const Vec3& p : polygon.outer_m) highest_m = std::max(highest_m, p.z);
   return highest_m <= kFloorOnGround_m;
@@ -189,7 +247,7 @@ constexpr double kWindowedWallMaxNormalZ = 0.05;
 void add_hull_faces(const scene::Scene& scene, const scene::Building& building,
                     std::vector<Face>& faces) {
   for (const scene::HullPolygon& polygon : building.hull) {
-    if (scene.ground && is_floor_on_ground(polygon)) continue;
+    if (is_floor_on_ground(scene, polygon)) continue;
     std::optional<PlaneOutline> plane = plane_outline(polygon.outer_m, polygon.holes_m);
     UR_CHECK(plane.has_value(), "hull polygons have an area (checked when imported)");
     Face face;
@@ -254,7 +312,7 @@ Face ground_face(const scene::Scene& scene) {
       continue;
     }
     for (const scene::HullPolygon& polygon : building.hull) {
-      if (!is_floor_on_ground(polygon)) continue;
+      if (!is_floor_on_ground(scene, polygon)) continue;
       exclude(flat(polygon.outer_m), region);
       for (const auto& hole : polygon.holes_m) exclude(flat(hole), region);
       ++region;
@@ -263,12 +321,60 @@ Face ground_face(const scene::Scene& scene) {
   face.area_m2 = region_area(
       face.outline, make_patch_grid(face.extent_m, scene.settings.patch_size_m).u_bounds_m);
   if (ground.land_cover) {
-    // The land cover's grid in the ground's face coordinates (u east, v north from x0, y0).
-    auto grid = std::make_shared<materials::MaterialGrid>(*ground.land_cover);
-    grid->origin_m = grid->origin_m - Vec2{ground.x0_m, ground.y0_m};
-    face.layout = materials::FaceLayout::gridded(std::move(grid), ground.material);
+    // Face coordinates run east and north from (x0, y0).
+    face.layout = materials::FaceLayout::gridded(
+        ground.land_cover, materials::GridPlacement{{ground.x0_m, ground.y0_m}}, ground.material);
   }
   return face;
+}
+
+// The ground on a terrain: one face per planar piece (terrain_pieces.h) in the plane_outline
+// frame, the footprints of the buildings standing on it cut out (a footprint building's
+// outline, a hull building's floors on the ground), the land cover placed by the frame seen
+// from above.
+void add_terrain_ground_faces(const scene::Scene& scene, std::vector<Face>& faces) {
+  const scene::Ground& ground = *scene.ground;
+  auto flat = [](const std::vector<Vec3>& ring_m) {
+    std::vector<Vec2> ring;
+    ring.reserve(ring_m.size());
+    for (const Vec3& p : ring_m) ring.push_back({p.x, p.y});
+    return ring;
+  };
+  PlanarRegion footprints;
+  for (const scene::Building& building : scene.buildings) {
+    if (building.hull.empty()) {
+      if (building.base_height_m == building.ground_height_m)
+        footprints.push_back({building.footprint_m, building.footprint_holes_m});
+      continue;
+    }
+    for (const scene::HullPolygon& polygon : building.hull) {
+      if (!is_floor_on_ground(scene, polygon)) continue;
+      PolygonWithHoles floor{flat(polygon.outer_m), {}};
+      for (const auto& hole : polygon.holes_m) floor.holes.push_back(flat(hole));
+      footprints.push_back(std::move(floor));
+    }
+  }
+  for (const TerrainPiece& piece : terrain_pieces(*ground.terrain, {ground.x0_m, ground.y0_m},
+                                                  {ground.x1_m, ground.y1_m}, footprints)) {
+    std::optional<PlaneOutline> plane = plane_outline(piece.outer_m, piece.holes_m);
+    if (!plane) continue;  // no area left after the cut
+    Face face;
+    face.kind = SurfaceKind::ground;
+    face.material = ground.material;
+    face.frame = plane->frame;
+    face.extent_m = plane->extent_m;
+    face.area_m2 = plane->area_m2;
+    face.outline = std::move(plane->outline);
+    if (ground.land_cover) {
+      const FaceFrame& f = face.frame;
+      face.layout = materials::FaceLayout::gridded(
+          ground.land_cover,
+          materials::GridPlacement{
+              {f.origin.x, f.origin.y}, {f.u_axis.x, f.u_axis.y}, {f.v_axis.x, f.v_axis.y}},
+          ground.material);
+    }
+    faces.push_back(std::move(face));
+  }
 }
 
 }  // namespace
@@ -290,7 +396,7 @@ std::vector<Face> build_faces(const scene::Scene& scene) {
         const Vec2 a = ring[i];
         const Vec2 b = ring[(i + 1) % ring.size()];
         if (a == b) continue;  // a repeated point makes no wall
-        faces.push_back(wall_face(building, a, b));
+        faces.push_back(wall_face(building, a, b, terrain_of(scene)));
         // Walls of a typed building carry its windows (materials/face_layout.h). The wall
         // between the windows is the building's wall material: the type's base material
         // unless the building names its own (scene-format.md).
@@ -308,7 +414,11 @@ std::vector<Face> build_faces(const scene::Scene& scene) {
   for (std::size_t s = 0; s < scene.surfaces.size(); ++s) {
     faces.push_back(free_face(scene.surfaces[s], static_cast<std::uint32_t>(s)));
   }
-  if (scene.ground) faces.push_back(ground_face(scene));
+  if (scene.ground && scene.ground->terrain) {
+    add_terrain_ground_faces(scene, faces);
+  } else if (scene.ground) {
+    faces.push_back(ground_face(scene));
+  }
   for (std::size_t i = 0; i < faces.size(); ++i) {
     faces[i].id = static_cast<std::uint32_t>(i);
     if (faces[i].layout.is_uniform())

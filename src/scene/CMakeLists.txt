@@ -38,6 +38,9 @@ urbanray_module(scene
     city_import.cpp
     referenced_file.cpp
     local_origin.cpp
+    terrain.cpp
+    terrain_scene.cpp
+    ground_cover_scene.cpp
     geographic_position.cpp
   PUBLIC_DEPS urbanray::core urbanray::materials urbanray::sky
   PRIVATE_DEPS pugixml::pugixml nlohmann_json::nlohmann_json GDAL::GDAL PROJ::proj citygml::citygml tinyobjloader::tinyobjloader_double

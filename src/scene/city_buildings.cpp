@@ -42,7 +42,7 @@ std::vector<Vec2> footprint_of(const std::vector<HullPolygon>& hull) {
 }  // namespace
 
 std::vector<Building> city_buildings(const CityModelDescription& city, int first_id,
-                                     std::vector<std::string>* warnings) {
+                                     CityHeights heights, std::vector<std::string>* warnings) {
   const CityModel& model = city.model;
   const materials::MaterialCatalog& catalog = materials::MaterialCatalog::builtin();
   const materials::MaterialId wall = lookup_material(city.material, catalog.default_wall());
@@ -67,19 +67,22 @@ std::vector<Building> city_buildings(const CityModelDescription& city, int first
     if (!inserted) it->second = std::min(it->second, low);
   }
 
-  // Step 2: each building in input coordinates (reference + point), set on the ground.
+  // Step 2: each building in input coordinates (reference + point), set on the flat ground or
+  // as modelled.
   std::vector<Building> buildings;
   buildings.reserve(model.buildings.size());
   int id = first_id;
   for (const ModelBuilding& b : model.buildings) {
-    const Vec3 shift{model.reference_m.x, model.reference_m.y, -lowest_m.at(group_of(b))};
+    const Vec3 shift{
+        model.reference_m.x, model.reference_m.y,
+        heights == CityHeights::as_modelled ? model.reference_m.z : -lowest_m.at(group_of(b))};
     Building building;
     building.id = id++;
     building.where = city.where;
     building.attributes = b.attributes;
     building.wall_material = wall;
     building.roof_material = roof;
-    double top_m = 0.0;
+    double top_m = -std::numeric_limits<double>::infinity();
     for (const HullPolygon& polygon : b.hull) {
       HullPolygon placed = polygon;
       if (const auto it = mapped.find(polygon.source_material); it != mapped.end()) {
@@ -101,7 +104,7 @@ std::vector<Building> city_buildings(const CityModelDescription& city, int first
     for (const HullPolygon& polygon : building.hull) {
       for (const Vec3& p : polygon.outer_m) base_m = std::min(base_m, p.z);
     }
-    building.base_height_m = base_m < 1e-9 ? 0.0 : base_m;
+    building.base_height_m = heights == CityHeights::on_flat_ground && base_m < 1e-9 ? 0.0 : base_m;
     building.height_m = top_m - building.base_height_m;
     UR_CHECK_GT(building.height_m, 0.0, "a cleaned hull has area, so extent in height");
     building.footprint_m = footprint_of(building.hull);
@@ -131,7 +134,13 @@ Ground ground_around(const std::vector<Building>& buildings, const FileLocation&
   ground.where = where;
   ground.material = materials::MaterialCatalog::builtin().default_ground();
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  double margin_m = 0.0;
+  // The margin: the tallest top above the lowest base (on the flat ground, the tallest
+  // building's height).
+  double highest_top_m = 0.0, lowest_base_m = 0.0;
+  if (!buildings.empty()) {
+    highest_top_m = -std::numeric_limits<double>::infinity();
+    lowest_base_m = std::numeric_limits<double>::infinity();
+  }
   for (const Building& building : buildings) {
     for (const Vec2& p : building.footprint_m) {
       x0 = std::min(x0, p.x);
@@ -147,8 +156,10 @@ Ground ground_around(const std::vector<Building>& buildings, const FileLocation&
         y1 = std::max(y1, p.y);
       }
     }
-    margin_m = std::max(margin_m, building.top_m());
+    highest_top_m = std::max(highest_top_m, building.top_m());
+    lowest_base_m = std::min(lowest_base_m, building.base_height_m);
   }
+  const double margin_m = std::max(highest_top_m - lowest_base_m, 0.0);
   ground.x0_m = x0 - margin_m;
   ground.y0_m = y0 - margin_m;
   ground.x1_m = x1 + margin_m;

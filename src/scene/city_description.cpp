@@ -46,8 +46,56 @@ CityModel read_city_model(const std::string& path, const std::string& text, City
   return {};
 }
 
-void append_city_models(SceneDescription& description, std::vector<std::string>& warnings) {
-  if (!description.buildings) return;
+namespace {
+
+// The relief of a model as the terrain's triangles, in the input's coordinates.
+void take_relief(const CityModel& model, TerrainDescription& terrain) {
+  terrain.relief_triangles.clear();
+  terrain.relief_triangles.reserve(model.relief_triangles.size());
+  for (const auto& triangle : model.relief_triangles) {
+    terrain.relief_triangles.push_back({triangle[0] + model.reference_m,
+                                        triangle[1] + model.reference_m,
+                                        triangle[2] + model.reference_m});
+  }
+  terrain.relief_source = model.relief_id + " of " + model.path;
+  terrain.relief_crs = model.crs;
+}
+
+// The relief <terrain relief="..."> names: from the <city> that reads the same file, else read
+// for it. InputError at the attribute when the model has no relief.
+void append_relief(SceneDescription& description) {
+  TerrainDescription& terrain = *description.terrain;
+  const Located<std::string>& name = *terrain.relief;
+  if (name.value.empty()) throw InputError(name.where, name.label + ": expected a city model file");
+  const std::filesystem::path resolved = referenced_file(description.path, name, "relief file");
+  const CityModel* model = nullptr;
+  if (description.buildings) {
+    for (const CityModelDescription& city : description.buildings->cities) {
+      if (std::filesystem::path(city.model.path) == resolved) model = &city.model;
+    }
+  }
+  CityModel own;
+  if (model == nullptr) {
+    const std::string text = city_model_text(resolved.string(), read_text_file(resolved, "relief"));
+    const std::optional<CityModelFormat> format = city_model_format(text);
+    if (!format) {
+      throw InputError(name.where,
+                       name.label + ": " + resolved.string() + ": " + not_a_city_model(text));
+    }
+    std::vector<std::string> ignored;  // the model's own warnings are about its buildings
+    own = read_city_model(resolved.string(), text, *format, {}, ignored);
+    model = &own;
+  }
+  if (model->relief_triangles.empty()) {
+    throw InputError(name.where, name.label + ": " + resolved.string() +
+                                     " has no TINRelief; a relief comes from a CityJSON "
+                                     "TINRelief object (or give <terrain dem=\"DEM.tif\">)");
+  }
+  take_relief(*model, terrain);
+}
+
+void append_city_model_buildings(SceneDescription& description,
+                                 std::vector<std::string>& warnings) {
   for (CityModelDescription& city : description.buildings->cities) {
     if (city.file.value.empty()) {
       throw InputError(city.file.where, city.file.label + ": file must name a city model");
@@ -75,6 +123,13 @@ void append_city_models(SceneDescription& description, std::vector<std::string>&
   }
 }
 
+}  // namespace
+
+void append_city_models(SceneDescription& description, std::vector<std::string>& warnings) {
+  if (description.buildings) append_city_model_buildings(description, warnings);
+  if (description.terrain && description.terrain->relief) append_relief(description);
+}
+
 SceneDescription city_model_scene_description(CityModel model) {
   SceneDescription scene;
   scene.path = model.path;
@@ -94,6 +149,14 @@ SceneDescription city_model_scene_description(CityModel model) {
   city.where = scene.where;
   city.label = label;
   city.file = Located<std::string>{model.path, model.path, scene.where, label};
+  // A model with a relief stands on it.
+  if (!model.relief_triangles.empty()) {
+    TerrainDescription terrain;
+    terrain.where = scene.where;
+    terrain.relief = Located<std::string>{model.path, model.path, scene.where, label};
+    take_relief(model, terrain);
+    scene.terrain = std::move(terrain);
+  }
   city.model = std::move(model);
   buildings.cities.push_back(std::move(city));
   scene.buildings = std::move(buildings);

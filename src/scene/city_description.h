@@ -32,7 +32,9 @@ CityModel read_city_model(const std::string& path, const std::string& text, City
 
 // Reads the model each <buildings><city file="..."> names (relative to the scene file) into
 // its description. InputError at the <city> element when the file is missing or is not a
-// city model urbanray reads; the model's own errors at their line in the model.
+// city model urbanray reads; the model's own errors at their line in the model. Reads the
+// relief a <terrain relief="..."> names too (from the <city> of the same file when there is
+// one), and fails at the attribute when that model has no TIN relief.
 void append_city_models(SceneDescription& description, std::vector<std::string>& warnings);
 
 // A scene of the model alone: default settings, no site (the location comes from the

@@ -117,6 +117,14 @@ std::string import_city_as_scene_xml(const std::filesystem::path& model, CityMod
   name = name.substr(0, name.find('.'));
   pugi::xml_document document;
   pugi::xml_node scene = start_scene(document, name);
+  // A model with a TIN relief stands on it, as it does when run alone.
+  std::vector<std::string> ignored;  // the scene's load below reports the model's warnings
+  if (!read_city_model(model.string(), text, format, {}, ignored).relief_triangles.empty()) {
+    scene.append_child(pugi::node_comment)
+        .set_value(" The ground: the model's TIN relief, the buildings at the model's heights. ");
+    scene.append_child("terrain").append_attribute("relief").set_value(
+        relative_to(model, scene_path).c_str());
+  }
   pugi::xml_node city = scene.append_child("buildings").append_child("city");
   city.append_attribute("file").set_value(relative_to(model, scene_path).c_str());
   const materials::MaterialCatalog& catalog = materials::MaterialCatalog::builtin();
@@ -143,6 +151,10 @@ std::string import_rasters_as_scene_xml(const RasterImportFiles& files,
             " UMEP's classes take their default materials (docs/scene-format.md); map "
             "others: <class value=\"0\" is=\"granite\"/> ");
   }
+  scene.append_child(pugi::node_comment)
+      .set_value(" The ground: the DEM's heights, the buildings standing on them. ");
+  scene.append_child("terrain").append_attribute("dem").set_value(
+      relative_to(files.dem, scene_path).c_str());
   pugi::xml_node raster = scene.append_child("buildings").append_child("raster");
   raster.append_attribute("dsm").set_value(relative_to(files.dsm, scene_path).c_str());
   raster.append_attribute("dem").set_value(relative_to(files.dem, scene_path).c_str());

@@ -12,6 +12,31 @@ std::string named(const std::vector<std::string>& ids, std::size_t count) {
 
 }  // namespace
 
+namespace {
+constexpr std::pair<GroundCoverType, std::string_view> kGroundCoverNames[] = {
+    {GroundCoverType::road, "Road"},
+    {GroundCoverType::railway, "Railway"},
+    {GroundCoverType::transport_square, "TransportSquare"},
+    {GroundCoverType::land_use, "LandUse"},
+    {GroundCoverType::plant_cover, "PlantCover"},
+    {GroundCoverType::water_body, "WaterBody"},
+};
+}  // namespace
+
+std::string_view ground_cover_type_name(GroundCoverType type) {
+  for (const auto& [t, name] : kGroundCoverNames) {
+    if (t == type) return name;
+  }
+  return "";
+}
+
+std::optional<GroundCoverType> ground_cover_type(std::string_view name) {
+  for (const auto& [t, known] : kGroundCoverNames) {
+    if (known == name) return t;
+  }
+  return std::nullopt;
+}
+
 std::vector<std::string> not_imported_warnings(const std::string& path,
                                                const std::map<std::string, std::size_t>& counts) {
   if (counts.empty()) return {};
@@ -20,7 +45,9 @@ std::vector<std::string> not_imported_warnings(const std::string& path,
     list += (list.empty() ? "" : ", ") + std::to_string(count) + " " + type;
   }
   return {path +
-          ": city objects urbanray does not import yet (only Building and BuildingPart): " + list};
+          ": city objects urbanray does not import (it reads Building, BuildingPart, TINRelief, "
+          "Road, Railway, TransportSquare, LandUse, PlantCover and WaterBody): " +
+          list};
 }
 
 std::vector<std::string> repair_warnings(const CityModel& model) {

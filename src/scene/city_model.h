@@ -3,11 +3,16 @@
 // scene's local frame. Every city format (CityJSON, CityGML, OBJ, rasters) reads into this.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "core/planar_region.h"
 #include "core/vec.h"
 #include "scene/scene.h"
 
@@ -35,6 +40,26 @@ struct CityRepairs {
       skipped_ids;
 };
 
+// The city objects that cover the ground rather than stand on it, as CityJSON names them.
+enum class GroundCoverType : std::uint8_t {
+  road,              // Road
+  railway,           // Railway
+  transport_square,  // TransportSquare
+  land_use,          // LandUse
+  plant_cover,       // PlantCover
+  water_body,        // WaterBody
+};
+// Its CityJSON type name ("Road"), and the type of a name (none for other objects).
+std::string_view ground_cover_type_name(GroundCoverType type);
+std::optional<GroundCoverType> ground_cover_type(std::string_view name);
+
+// A ground cover: what the object covers seen from above, relative to reference_m.
+struct GroundCover {
+  GroundCoverType type = GroundCoverType::road;
+  std::string source_id;
+  PlanarRegion region_m;
+};
+
 struct CityModel {
   std::string path;
   std::string crs;  // "EPSG:7415"; empty when the model names none
@@ -43,6 +68,11 @@ struct CityModel {
   // transform.translate), so that they keep their precision while they are cleaned.
   Vec3 reference_m;
   std::vector<ModelBuilding> buildings;
+  // The triangles of its TIN relief (CityJSON TINRelief), relative to reference_m as the
+  // hulls are, and the id of the relief object; empty when it has none.
+  std::vector<std::array<Vec3, 3>> relief_triangles;
+  std::string relief_id;
+  std::vector<GroundCover> ground_covers;  // in model order
   CityRepairs repairs;
 };
 

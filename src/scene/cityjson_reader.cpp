@@ -8,12 +8,14 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 
 #include "core/input_error.h"
 #include "core/number_format.h"
 #include "core/number_parsing.h"
+#include "core/planar_region.h"
 #include "core/text_location.h"
 #include "scene/city_hull.h"
 #include "scene/input_kind.h"
@@ -149,6 +151,10 @@ class Reader {
           read_building(id, object, "");
         else
           parents_[id] = attributes_of(id, object);
+      } else if (type == "TINRelief") {
+        read_relief(id, object);
+      } else if (const auto cover = ground_cover_type(type)) {
+        read_ground_cover(id, object, *cover);
       } else {
         ++not_imported_[type];
       }
@@ -216,7 +222,7 @@ class Reader {
   }
 
   // The geometry to use: the one of the chosen LoD (or the highest). Null when none.
-  const json* chosen_geometry(const json& object, std::string& lod) const {
+  const json* chosen_geometry(const json& object, std::string& lod, bool any_lod = false) const {
     const json* best = nullptr;
     double best_value = -1e9;
     const auto geometries = object.find("geometry");
@@ -228,7 +234,7 @@ class Reader {
         if (index < templates_->at("templates").size())
           this_lod = lod_text(templates_->at("templates").at(index));
       }
-      if (!options_.lod.empty() && !lod_matches(this_lod, options_.lod)) continue;
+      if (!any_lod && !options_.lod.empty() && !lod_matches(this_lod, options_.lod)) continue;
       const double value = lod_value(this_lod);
       if (best == nullptr || value > best_value) {
         best = &geometry;
@@ -246,6 +252,73 @@ class Reader {
     bool solid = false;
     if (geometry != nullptr) read_geometry(id, *geometry, raw, solid);
     add_model_building(model_, attributes_of(id, object), parent_id, std::move(raw), solid);
+  }
+
+  // A TINRelief's triangles (its highest LoD): a TIN's or CompositeSurface's surfaces, each
+  // outer ring a triangle, or a polygon cut into triangles seen from above.
+  void read_relief(const std::string& id, const json& object) {
+    std::string lod;
+    const json* geometry = chosen_geometry(object, lod, /*any_lod=*/true);
+    if (geometry == nullptr) return;
+    const std::string type = geometry->value("type", "");
+    if (type != "TIN" && type != "CompositeSurface" && type != "MultiSurface") {
+      fail(id, "geometry type \"" + type +
+                   "\" is not a relief's; expected TIN, CompositeSurface or MultiSurface");
+    }
+    if (model_.relief_id.empty()) model_.relief_id = id;
+    for (const json& surface : geometry->at("boundaries")) {
+      if (surface.empty()) continue;
+      std::vector<Vec3> ring;
+      for (const json& index : surface.at(0)) ring.push_back(vertex(id, index));
+      if (ring.size() == 3) {
+        model_.relief_triangles.push_back({ring[0], ring[1], ring[2]});
+        continue;
+      }
+      if (ring.size() < 3) continue;
+      PolygonWithHoles flat;
+      for (const Vec3& p : ring) flat.outer.push_back({p.x, p.y});
+      // The triangulation uses the ring's own vertices: find each one's height again.
+      for (const auto& triangle : triangulated(flat)) {
+        std::array<Vec3, 3> lifted;
+        for (int k = 0; k < 3; ++k) {
+          const Vec3* nearest = &ring.front();
+          double best = std::numeric_limits<double>::infinity();
+          for (const Vec3& p : ring) {
+            const double d = std::hypot(p.x - triangle[k].x, p.y - triangle[k].y);
+            if (d < best) best = d, nearest = &p;
+          }
+          lifted[k] = {triangle[k].x, triangle[k].y, nearest->z};
+        }
+        model_.relief_triangles.push_back(lifted);
+      }
+    }
+  }
+
+  // A ground cover (a road, a lawn, a pond): its surfaces of the highest LoD seen from
+  // above, made valid and merged. Surfaces seen edge-on (walls of a solid) add nothing.
+  void read_ground_cover(const std::string& id, const json& object, GroundCoverType type) {
+    std::string lod;
+    const json* geometry = chosen_geometry(object, lod, /*any_lod=*/true);
+    if (geometry == nullptr) return;
+    std::vector<RawPolygon> raw;
+    bool solid = false;
+    read_geometry(id, *geometry, raw, solid);
+    PlanarRegion pieces;
+    for (const RawPolygon& polygon : raw) {
+      PolygonWithHoles flat;
+      for (std::size_t r = 0; r < polygon.rings.size(); ++r) {
+        std::vector<Vec2> ring;
+        ring.reserve(polygon.rings[r].size());
+        for (const Vec3& p : polygon.rings[r]) ring.push_back({p.x, p.y});
+        if (r == 0)
+          flat.outer = std::move(ring);
+        else
+          flat.holes.push_back(std::move(ring));
+      }
+      for (PolygonWithHoles& valid : made_valid(flat)) pieces.push_back(std::move(valid));
+    }
+    if (pieces.empty()) return;
+    model_.ground_covers.push_back({type, id, region_union(pieces)});
   }
 
   // A surface ([ring][vertex]) with its semantic value (index into `surfaces`, or null).

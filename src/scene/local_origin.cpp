@@ -62,6 +62,10 @@ void move_to_local_origin(Scene& scene, const Vec3& origin) {
       scene.ground->land_cover = std::move(moved);
     }
   }
+  if (scene.ground && scene.ground->terrain) {
+    scene.ground->terrain =
+        std::make_shared<Terrain>(scene.ground->terrain->moved_by(Vec3{} - origin));
+  }
   if (scene.canopy_height) {
     auto moved = std::make_shared<RasterGrid>(*scene.canopy_height);
     moved->west_m -= origin.x;

@@ -20,8 +20,8 @@ inline constexpr double kOriginGrid_m = 1000.0;
 // of those) rounded to kOriginGrid_m in x and y; z stays 0 (heights are above the ground).
 Vec3 local_origin(const Scene& scene);
 
-// Subtracts `origin` from every position in the scene (ground, footprints, hulls, surfaces,
-// sensors, cameras) and records it in scene.georeference.origin_m.
+// Subtracts `origin` from every position in the scene (ground, terrain, footprints, hulls,
+// surfaces, sensors, cameras) and records it in scene.georeference.origin_m.
 void move_to_local_origin(Scene& scene, const Vec3& origin);
 
 }  // namespace urbanray::scene

@@ -15,12 +15,6 @@
 namespace urbanray::scene {
 namespace {
 
-RasterGrid read_named(const SceneDescription& description, const Located<std::string>& name) {
-  if (name.value.empty()) throw InputError(name.where, name.label + ": expected a raster file");
-  return read_raster(referenced_file(description.path, name, "raster file"), name.where,
-                     name.label);
-}
-
 void require_same_grid(const RasterGrid& reference, const RasterGrid& grid,
                        const Located<std::string>& name) {
   if (!reference.same_grid(grid)) {
@@ -33,8 +27,17 @@ void require_same_grid(const RasterGrid& reference, const RasterGrid& grid,
   }
 }
 
-void adopt_crs(Scene& scene, const RasterGrid& grid, const FileLocation& where,
-               const std::string& label) {
+}  // namespace
+
+RasterGrid read_scene_raster(const SceneDescription& description,
+                             const Located<std::string>& name) {
+  if (name.value.empty()) throw InputError(name.where, name.label + ": expected a raster file");
+  return read_raster(referenced_file(description.path, name, "raster file"), name.where,
+                     name.label);
+}
+
+void adopt_raster_crs(Scene& scene, const RasterGrid& grid, const FileLocation& where,
+                      const std::string& label) {
   if (grid.crs.empty()) return;
   if (!scene.georeference.crs.empty() && scene.georeference.crs != grid.crs) {
     throw InputError(where, label + ": the raster is in " + grid.crs +
@@ -44,18 +47,16 @@ void adopt_crs(Scene& scene, const RasterGrid& grid, const FileLocation& where,
   scene.georeference.crs = grid.crs;
 }
 
-}  // namespace
-
 void add_raster_buildings(const SceneDescription& description, Scene& scene,
                           std::vector<std::string>* warnings) {
   if (!description.buildings) return;
   for (const RasterDescription& raster : description.buildings->rasters) {
-    const RasterGrid dsm = read_named(description, raster.dsm);
-    const RasterGrid dem = read_named(description, raster.dem);
+    const RasterGrid dsm = read_scene_raster(description, raster.dsm);
+    const RasterGrid dem = read_scene_raster(description, raster.dem);
     require_same_grid(dsm, dem, raster.dem);
     std::optional<RasterGrid> land_cover;
     if (raster.landcover) {
-      land_cover = read_named(description, *raster.landcover);
+      land_cover = read_scene_raster(description, *raster.landcover);
       require_same_grid(dsm, *land_cover, *raster.landcover);
     }
     RasterBuildingOptions options;
@@ -73,7 +74,7 @@ void add_raster_buildings(const SceneDescription& description, Scene& scene,
         raster_buildings(dsm, dem, land_cover ? &*land_cover : nullptr, options,
                          next_free_building_id(scene.buildings), raster.where, report);
     for (Building& building : buildings) scene.buildings.push_back(std::move(building));
-    adopt_crs(scene, dsm, raster.where, raster.label);
+    adopt_raster_crs(scene, dsm, raster.where, raster.label);
     if (!scene.ground) {
       Ground ground;
       ground.where = raster.where;
@@ -85,7 +86,7 @@ void add_raster_buildings(const SceneDescription& description, Scene& scene,
       scene.ground = std::move(ground);
     }
     if (raster.cdsm) {
-      RasterGrid canopy = read_named(description, *raster.cdsm);
+      RasterGrid canopy = read_scene_raster(description, *raster.cdsm);
       require_same_grid(dsm, canopy, *raster.cdsm);
       scene.canopy_height = std::make_shared<RasterGrid>(std::move(canopy));
     }
@@ -107,8 +108,8 @@ void add_land_cover(const SceneDescription& description, Scene& scene,
                      "<landcover>: the scene has no ground to lay it on; give a <ground> or "
                      "buildings from a <raster> or a <city>");
   }
-  const RasterGrid grid = read_named(description, landcover.raster);
-  adopt_crs(scene, grid, landcover.where, "<landcover>");
+  const RasterGrid grid = read_scene_raster(description, landcover.raster);
+  adopt_raster_crs(scene, grid, landcover.where, "<landcover>");
 
   // Step 1: the class table, UMEP's defaults overridden by <class>.
   std::map<long, materials::MaterialId> material_of_class;

@@ -26,6 +26,14 @@ inline constexpr LandCoverClass kUmepLandCoverClasses[] = {{1, "paved", "asphalt
                                                            {6, "bare soil", "soil"},
                                                            {7, "water", "water"}};
 
+// The raster a scene's attribute names (relative to the scene file). InputError at the
+// attribute when it is empty, missing or unreadable.
+RasterGrid read_scene_raster(const SceneDescription& description, const Located<std::string>& name);
+
+// The raster's CRS as the scene's; InputError at `where` when the scene's data is in another.
+void adopt_raster_crs(Scene& scene, const RasterGrid& grid, const FileLocation& where,
+                      const std::string& label);
+
 // Adds the buildings of every <raster> (ids after the scene's), a ground over the first
 // raster's extent when the scene has none, its canopy DSM, and its CRS (which must agree with
 // the scene's). InputError at the element for missing, unreadable or mismatched rasters.

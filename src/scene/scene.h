@@ -19,6 +19,7 @@
 #include "materials/face_layout.h"
 #include "materials/material_catalog.h"
 #include "scene/raster_grid.h"
+#include "scene/terrain.h"
 #include "sky/forcing.h"
 #include "sky/simulation_period.h"
 #include "sky/weather_source.h"
@@ -47,7 +48,8 @@ struct Settings {
   bool material_detail = false;
 };
 
-// The ground: an axis-aligned rectangle at z = 0; building footprints are cut out of it.
+// The ground: an axis-aligned rectangle at z = 0, or the part of a terrain over it; building
+// footprints are cut out of it.
 struct Ground {
   materials::MaterialId material;
   double x0_m = 0, y0_m = 0, x1_m = 0, y1_m = 0;  // x0 < x1, y0 < y1
@@ -55,6 +57,9 @@ struct Ground {
   // <landcover>: the material of each cell of a land-cover raster, the grid's origin in scene
   // coordinates (x, y); `material` outside it. Null: `material` everywhere.
   std::shared_ptr<const materials::MaterialGrid> land_cover;
+  // <terrain>: the ground is this height field over the rectangle (where it covers it);
+  // null: the plane z = 0.
+  std::shared_ptr<const Terrain> terrain;
 };
 
 // What a polygon of a building's hull is (CityGML's and CityJSON's semantic surfaces; a
@@ -103,6 +108,11 @@ struct Building {
   BuildingAttributes attributes;
   double base_height_m = 0.0;
   double height_m = 0.0;  // > 0
+  // Where the ground meets the building: 0 on the flat ground; on a terrain, the lowest
+  // terrain height along its footprint. A footprint building with base_height_m ==
+  // ground_height_m stands on the ground (its footprint is cut out of it, its walls start at
+  // the terrain); its height_m is above that lowest point.
+  double ground_height_m = 0.0;
   // Direction of the roof's u axis, counter-clockwise from east: a box's rotation_deg, 0 for
   // footprint buildings.
   double roof_u_axis_deg = 0.0;

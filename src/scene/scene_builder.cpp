@@ -15,11 +15,13 @@
 #include "scene/city_buildings.h"
 #include "scene/footprint.h"
 #include "scene/geographic_position.h"
+#include "scene/ground_cover_scene.h"
 #include "scene/local_origin.h"
 #include "scene/material_lookup.h"
 #include "scene/number_parsing.h"
 #include "scene/planar_polygon.h"
 #include "scene/raster_scene.h"
+#include "scene/terrain_scene.h"
 #include "scene/weather_builder.h"
 
 namespace urbanray::scene {
@@ -308,7 +310,10 @@ void add_city_buildings(const SceneDescription& description, Scene& scene,
   int next_id = next_free_building_id(scene.buildings);
   const CityModelDescription* crs_source = nullptr;
   for (const CityModelDescription& city : description.buildings->cities) {
-    std::vector<Building> buildings = city_buildings(city, next_id, warnings);
+    // On a terrain the buildings keep the model's heights, which are the terrain's too.
+    std::vector<Building> buildings = city_buildings(
+        city, next_id, description.terrain ? CityHeights::as_modelled : CityHeights::on_flat_ground,
+        warnings);
     next_id += static_cast<int>(buildings.size());
     for (Building& building : buildings) scene.buildings.push_back(std::move(building));
     if (city.model.crs.empty()) continue;
@@ -366,7 +371,9 @@ Scene build_scene(const SceneDescription& description, std::vector<std::string>*
   scene.buildings = build_buildings(description);
   add_city_buildings(description, scene, warnings);
   add_raster_buildings(description, scene, warnings);
+  add_terrain(description, scene, warnings);
   add_land_cover(description, scene, warnings);
+  add_ground_covers(description, scene);
   if (uses_building_types(description)) {
     assign_building_types(
         description, building_types ? *building_types : materials::BuildingTypeRegistry::standard(),

@@ -84,6 +84,11 @@ struct CityModelDescription {
     Located<std::string> model_name, material;
   };
   std::vector<MaterialMapEntry> materials;
+  // <cover type="LandUse" is="grass"/> children: the material of a ground cover's type.
+  struct CoverMapEntry {
+    Located<std::string> type, material;
+  };
+  std::vector<CoverMapEntry> covers;
   CityModel model;
 };
 
@@ -107,6 +112,18 @@ struct LandCoverDescription {
     Located<std::string> material;
   };
   std::vector<ClassEntry> classes;
+};
+
+// <terrain dem="DEM.tif"/> or <terrain relief="city.json"/>: the ground as a height field
+// (scene/terrain.h); exactly one of the two.
+struct TerrainDescription {
+  FileLocation where;
+  std::optional<Located<std::string>> dem, relief;
+  // The relief's triangles in the input's coordinates and where they came from ("tin_01 of
+  // DenHaag.city.json.zip"), read by the importer (append_city_models) from the relief's model.
+  std::vector<std::array<Vec3, 3>> relief_triangles;
+  std::string relief_source;
+  std::string relief_crs;  // the relief model's CRS, empty when it names none
 };
 
 struct BuildingsDescription {
@@ -203,6 +220,7 @@ struct SceneDescription {
   std::optional<WeatherDescription> weather;
   std::optional<GroundDescription> ground;
   std::optional<LandCoverDescription> landcover;
+  std::optional<TerrainDescription> terrain;
   std::optional<BuildingsDescription> buildings;
   std::optional<BuildingListDescription> building_list;
   std::optional<CityConfigurationDescription> city_configuration;

@@ -157,6 +157,21 @@ LandCoverDescription read_landcover(const XmlFile& source, pugi::xml_node node) 
   return landcover;
 }
 
+TerrainDescription read_terrain(const XmlFile& source, pugi::xml_node node) {
+  XmlElementReader reader(source, node);
+  TerrainDescription terrain;
+  terrain.where = reader.location();
+  terrain.dem = reader.optional_attribute<std::string>("dem");
+  terrain.relief = reader.optional_attribute<std::string>("relief");
+  reader.finish();
+  if (terrain.dem.has_value() == terrain.relief.has_value()) {
+    throw InputError(terrain.where,
+                     "<terrain>: expected exactly one of dem=\"a DEM raster\" and relief=\"a "
+                     "CityJSON file with a TINRelief\"");
+  }
+  return terrain;
+}
+
 GroundDescription read_ground(const XmlFile& source, pugi::xml_node node) {
   XmlElementReader reader(source, node);
   GroundDescription ground;
@@ -238,7 +253,16 @@ BuildingsDescription read_buildings(const XmlFile& source, pugi::xml_node node) 
     model.roof_material = city_reader.optional_attribute<std::string>("roof_material");
     model.up = city_reader.optional_attribute<std::string>("up");
     const auto entries = city_reader.children("material");
+    const auto covers = city_reader.children("cover");
     city_reader.finish();
+    for (const pugi::xml_node entry : covers) {
+      XmlElementReader entry_reader(source, entry);
+      CityModelDescription::CoverMapEntry mapped;
+      mapped.type = entry_reader.required_attribute<std::string>("type");
+      mapped.material = entry_reader.required_attribute<std::string>("is");
+      entry_reader.finish();
+      model.covers.push_back(std::move(mapped));
+    }
     for (const pugi::xml_node entry : entries) {
       XmlElementReader entry_reader(source, entry);
       CityModelDescription::MaterialMapEntry mapped;
@@ -421,6 +445,7 @@ SceneDescription read_scene_description(const XmlFile& source) {
   const auto weather = reader.optional_child("weather");
   const auto ground = reader.optional_child("ground");
   const auto landcover = reader.optional_child("landcover");
+  const auto terrain = reader.optional_child("terrain");
   const auto buildings = reader.optional_child("buildings");
   const auto building_list = reader.optional_child("buildingList");
   const auto city_configuration = reader.optional_child("cityConfiguration");
@@ -437,6 +462,7 @@ SceneDescription read_scene_description(const XmlFile& source) {
   if (weather) scene.weather = read_weather(source, *weather);
   if (ground) scene.ground = read_ground(source, *ground);
   if (landcover) scene.landcover = read_landcover(source, *landcover);
+  if (terrain) scene.terrain = read_terrain(source, *terrain);
   if (buildings) scene.buildings = read_buildings(source, *buildings);
   if (building_list) scene.building_list = read_building_list(source, *building_list);
   if (city_configuration) {

@@ -17,6 +17,8 @@ urbanray_test(urbanray_scene_tests
     obj_test.cpp
     raster_test.cpp
     city_import_test.cpp
+    terrain_test.cpp
+    geotiff_writer.cpp
   DEPS urbanray::scene urbanray::mesh urbanray_test_support GDAL::GDAL)
 target_compile_definitions(urbanray_scene_tests PRIVATE
   URBANRAY_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

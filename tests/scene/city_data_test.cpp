@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <iostream>
+#include <map>
 
 #include "core/planar_region.h"
+#include "materials/material_catalog.h"
 #include "mesh/mesh.h"
 #include "scene/footprint.h"
 #include "scene/scene_loader.h"
@@ -57,6 +59,29 @@ TEST(CityData, DelftImportsItsBuildingsAndCutsItsPartyWalls) {
   // The 5,563 triangles merge into a few planar faces per building.
   EXPECT_LT(delft.mesh.faces.size(), 1500u);
   EXPECT_GT(delft.mesh.shared_walls.hidden_area_m2, 1000.0);
+}
+
+TEST(CityData, DelftRoadsLawnsAndWaterBecomeTheGroundsMaterials) {
+  UR_REQUIRE_THIRD_PARTY_DATA(path, "city/delft.json");
+  const Imported delft = import(path);
+  // 143 Road, 126 PlantCover, 81 LandUse and 3 WaterBody objects (LoD1 multisurfaces).
+  ASSERT_NE(delft.scene.ground->land_cover, nullptr);
+  const auto& catalog = materials::MaterialCatalog::builtin();
+  std::map<std::string, double> area_m2;
+  double ground_m2 = 0.0;
+  for (const mesh::Patch& patch : delft.mesh.patches) {
+    if (patch.kind != mesh::SurfaceKind::ground) continue;
+    area_m2[std::string(catalog.name(patch.material))] += patch.area_m2;
+    ground_m2 += patch.area_m2;
+  }
+  std::cout << "Delft ground " << ground_m2 << " m2:";
+  for (const auto& [name, area] : area_m2) std::cout << " " << name << " " << area;
+  std::cout << "\n";
+  // The tile is a town centre: roads and squares (asphalt, the ground's default too), lawns
+  // and canals.
+  EXPECT_GT(area_m2["grass"], 0.02 * ground_m2);
+  EXPECT_GT(area_m2["water"], 0.01 * ground_m2);
+  EXPECT_GT(area_m2["asphalt"], 0.3 * ground_m2);
 }
 
 TEST(CityData, RotterdamLod2MultiSurfacesImport) {

@@ -10,6 +10,7 @@
 
 #include "core/input_error.h"
 #include "materials/building_type_registry.h"
+#include "materials/material_catalog.h"
 #include "mesh/mesh.h"
 #include "scene/scene_importer.h"
 #include "scene/scene_loader.h"
@@ -279,6 +280,64 @@ TEST(CityJson, CityConfigurationRulesSelectByTheModelsAttributes) {
     const std::string type = scene.building_types->type(*b.building_type).name;
     EXPECT_EQ(type, id.rfind("tower", 0) == 0 ? "GlassCurtainWall" : "RedBrickType1") << id;
   }
+}
+
+TEST(CityJson, RoadsAndWaterBodiesBecomeTheGroundsMaterials) {
+  // A 10 m box; a road west of it (x -20 .. -5) and a pond east of it (x 15 .. 25), both
+  // y 0 .. 10, flat multisurfaces; the ground is the box with a 10 m margin.
+  const std::string covers =
+      R"(,"road-1":{"type":"Road","geometry":[{"type":"MultiSurface","lod":"1","boundaries":
+           [[[8,9,10,11]]]}]},
+         "pond-1":{"type":"WaterBody","geometry":[{"type":"MultiSurface","lod":"1","boundaries":
+           [[[12,13,14,15]]]}]})";
+  const std::string text =
+      city(R"("box":{"type":"Building","geometry":[{"type":"Solid","lod":"1","boundaries":[[)" +
+               box_faces(0) + "]]," + kBoxSemantics + "}]}" + covers,
+           box_vertices(0, 0, 0, 10000, 10000, 10000) +
+               ",[-20000,0,0],[-5000,0,0],[-5000,10000,0],[-20000,10000,0]"
+               ",[15000,0,0],[25000,0,0],[25000,10000,0],[15000,10000,0]");
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "urbanray-covers";
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder / "covers.city.json") << text;
+  auto scene_with = [&](const std::string& city_children) {
+    std::vector<std::string> warnings;
+    return load_scene(
+        SceneInput{(folder / "scene.xml").string(),
+                   R"(<scene version="1" name="covers"><buildings><city file="covers.city.json">)" +
+                       city_children + "</city></buildings></scene>"},
+        warnings);
+  };
+  const Scene scene = scene_with(R"(<cover type="Road" is="granite"/>)");
+  const mesh::Mesh mesh = mesh::build_mesh(scene);
+  const auto& catalog = materials::MaterialCatalog::builtin();
+  std::size_t road = 0, pond = 0, rest = 0;
+  for (const mesh::Patch& patch : mesh.patches) {
+    if (patch.kind != mesh::SurfaceKind::ground) continue;
+    const Vec3& c = patch.centroid_m;
+    const std::string_view name = catalog.name(patch.material);
+    if (c.y > 0 && c.y < 10 && c.x < -5) {
+      EXPECT_EQ(name, "granite") << c.x << " " << c.y;
+      ++road;
+    } else if (c.y > 0 && c.y < 10 && c.x > 15) {
+      EXPECT_EQ(name, "water") << c.x << " " << c.y;
+      ++pond;
+    } else {
+      EXPECT_EQ(name, "asphalt") << c.x << " " << c.y;
+      ++rest;
+    }
+  }
+  EXPECT_EQ(road, 5u * 10u);  // the road's part on the ground (x -10 .. -5), 1 m patches
+  EXPECT_EQ(pond, 5u * 10u);
+  EXPECT_GT(rest, 0u);
+  try {
+    scene_with(R"(<cover type="Street" is="granite"/>)");
+    ADD_FAILURE() << "an unknown cover type loaded";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("unknown ground cover type 'Street'; valid: Road"),
+              std::string::npos)
+        << error.what();
+  }
+  std::filesystem::remove_all(folder);
 }
 
 std::string error_of(const std::string& text) {

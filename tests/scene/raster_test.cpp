@@ -12,6 +12,7 @@
 #include <iostream>
 
 #include "core/input_error.h"
+#include "geotiff_writer.h"
 #include "materials/material_catalog.h"
 #include "mesh/face_builder.h"
 #include "mesh/mesh.h"
@@ -28,25 +29,8 @@ constexpr double kCell_m = 2.0;  // SOLWEIG's Gothenburg rasters' cell
 constexpr double kWest = 319000.0, kNorth = 6400000.0;
 
 void write_tiff(const std::filesystem::path& path, const std::function<double(int, int)>& value) {
-  GDALAllRegister();
-  GDALDriver* driver = GetGDALDriverManager()->GetDriverByName("GTiff");
-  GDALDataset* dataset =
-      driver->Create(path.string().c_str(), kSize, kSize, 1, GDT_Float32, nullptr);
-  double transform[6] = {kWest, kCell_m, 0, kNorth, 0, -kCell_m};
-  dataset->SetGeoTransform(transform);
-  OGRSpatialReference srs;
-  srs.importFromEPSG(3006);
-  dataset->SetSpatialRef(&srs);
-  std::vector<float> cells(kSize * kSize);
-  for (int row = 0; row < kSize; ++row) {
-    for (int column = 0; column < kSize; ++column) {
-      cells[row * kSize + column] = static_cast<float>(value(column, row));
-    }
-  }
-  CPLErr written = dataset->GetRasterBand(1)->RasterIO(GF_Write, 0, 0, kSize, kSize, cells.data(),
-                                                       kSize, kSize, GDT_Float32, 0, 0);
-  ASSERT_EQ(written, CE_None);
-  GDALClose(dataset);
+  ASSERT_TRUE(
+      testing::write_tiff(path, testing::TiffGrid{kSize, kSize, kCell_m, kWest, kNorth}, value));
 }
 
 // Columns 1-3, rows 1-2: a 12 m block; columns 4-5, rows 1-2: a 6 m block against it.

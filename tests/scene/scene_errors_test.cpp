@@ -54,8 +54,8 @@ TEST(SceneErrors, UnknownElement) {
   EXPECT_TRUE(scene_fails(
       scene_with("  <settings/>\n  <bulding/>\n"), 3, 3,
       "<bulding>: unknown element in <scene>; valid: location, settings, physics, time, weather, "
-      "ground, landcover, buildings, buildingList, cityConfiguration, surfaces, sensors, "
-      "cameras"));
+      "ground, landcover, terrain, buildings, buildingList, cityConfiguration, surfaces, "
+      "sensors, cameras"));
   EXPECT_TRUE(scene_fails(scene_with("  <buildings>\n    <box/>\n  </buildings>\n"), 3, 5,
                           "<box>: unknown element in <buildings>; valid: building, city, raster"));
   EXPECT_TRUE(

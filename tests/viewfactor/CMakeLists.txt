@@ -16,4 +16,5 @@ urbanray_test(urbanray_viewfactor_tests
     serial_reference_test.cpp
     specular_sun_test.cpp
     shared_walls_test.cpp
+    terrain_sky_view_test.cpp
   DEPS urbanray::viewfactor urbanray::mesh urbanray::rt urbanray::sky TBB::tbb urbanray_test_support)
