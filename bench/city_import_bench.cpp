@@ -1,8 +1,9 @@
 // Importing and meshing city models (scene/cityjson_reader.h, mesh/mesh.h), from the model's
 // text to the mesh the ray tracers take: parsing, polygon cleaning and merging, placement in
-// the local frame, faces, party-wall cutting, patches.
-//   BM_CityImport_DenHaag     DenHaag_01.city.json.zip (844 buildings, 1,653 parts, LoD2 solids;
-//                             third-party data, skipped without it), default 1 m patches;
+// the local frame, faces, party-wall cutting, terrain pieces, patches.
+//   BM_CityImport_DenHaag     DenHaag_01.city.json.zip (844 buildings, 1,653 parts, LoD2 solids,
+//                             standing on its TIN relief of 5,595 triangles; third-party data,
+//                             skipped without it), default 1 m patches;
 //                             the goal: under 2 s on 2 cores
 //   BM_CityImport_Generated/N a generated CityJSON 2.0 model of N gabled LoD2 houses on a
 //                             grid (8 polygons each, no party walls), 1 m patches

@@ -1,6 +1,9 @@
 #include "output/scene_summary.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -19,6 +22,22 @@ SceneSummary summarize(const scene::Scene& scene, const mesh::Mesh& mesh) {
   summary.sensors = scene.sensors.size();
   summary.party_wall_m2 = mesh.shared_walls.hidden_area_m2;
   summary.georeference = scene.georeference;
+  if (scene.ground && scene.ground->terrain) {
+    const scene::Terrain& terrain = *scene.ground->terrain;
+    TerrainSummary t;
+    t.source = terrain.source();
+    t.triangles = terrain.triangles().size();
+    t.lowest_m = std::numeric_limits<double>::infinity();
+    t.highest_m = -t.lowest_m;
+    for (const Vec3& v : terrain.vertices_m()) {
+      t.lowest_m = std::min(t.lowest_m, v.z);
+      t.highest_m = std::max(t.highest_m, v.z);
+    }
+    for (const mesh::Face& face : mesh.faces) {
+      if (face.kind == mesh::SurfaceKind::ground) ++t.ground_faces;
+    }
+    summary.terrain = t;
+  }
   for (const auto& patch : mesh.patches) {
     switch (patch.kind) {
       case mesh::SurfaceKind::wall: summary.area.wall_m2 += patch.area_m2; break;
@@ -31,7 +50,7 @@ SceneSummary summarize(const scene::Scene& scene, const mesh::Mesh& mesh) {
 }
 
 std::string summary_json(const SceneSummary& summary) {
-  const nlohmann::ordered_json json = {
+  nlohmann::ordered_json json = {
       {"name", summary.name},
       {"buildings", summary.buildings},
       {"faces", summary.faces},
@@ -49,6 +68,14 @@ std::string summary_json(const SceneSummary& summary) {
        {summary.georeference.origin_m.x, summary.georeference.origin_m.y,
         summary.georeference.origin_m.z}},
   };
+  if (summary.terrain) {
+    const TerrainSummary& t = *summary.terrain;
+    json["terrain"] = {{"source", t.source},
+                       {"triangles", t.triangles},
+                       {"ground_faces", t.ground_faces},
+                       {"lowest_m", t.lowest_m},
+                       {"highest_m", t.highest_m}};
+  }
   return json.dump(2) + "\n";
 }
 
@@ -57,6 +84,14 @@ std::string summary_text(const SceneSummary& summary) {
   std::snprintf(areas, sizeof areas, "wall %.2f  roof %.2f  ground %.2f  free %.2f",
                 summary.area.wall_m2, summary.area.roof_m2, summary.area.ground_m2,
                 summary.area.free_m2);
+  std::string terrain;
+  if (summary.terrain) {
+    const TerrainSummary& t = *summary.terrain;
+    terrain = "terrain    " + std::to_string(t.triangles) + " triangles of " + t.source + " in " +
+              std::to_string(t.ground_faces) + " ground faces, heights " +
+              format_number(std::round(t.lowest_m * 1000.0) / 1000.0) + " to " +
+              format_number(std::round(t.highest_m * 1000.0) / 1000.0) + " m\n";
+  }
   return "scene      " + summary.name + "\n" + "buildings  " + std::to_string(summary.buildings) +
          "\n" + "faces      " + std::to_string(summary.faces) + "\n" + "patches    " +
          std::to_string(summary.patches) + "\n" + "triangles  " +
@@ -66,7 +101,8 @@ std::string summary_text(const SceneSummary& summary) {
          format_number(summary.georeference.origin_m.x) + " " +
          format_number(summary.georeference.origin_m.y) + " " +
          format_number(summary.georeference.origin_m.z) + " m" +
-         (summary.georeference.crs.empty() ? "" : " in " + summary.georeference.crs) + "\n";
+         (summary.georeference.crs.empty() ? "" : " in " + summary.georeference.crs) + "\n" +
+         terrain;
 }
 
 }  // namespace urbanray::output

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "mesh/mesh.h"
@@ -17,6 +18,14 @@ struct AreaBySurfaceKind {
   double free_m2 = 0.0;
 };
 
+// The ground's height field, when the scene has one (<terrain>).
+struct TerrainSummary {
+  std::string source;                      // "DEM_GA.tif", "tin_01 of DenHaag_01.city.json.zip"
+  std::size_t triangles = 0;               // of the terrain
+  std::size_t ground_faces = 0;            // the planar pieces they merged into
+  double lowest_m = 0.0, highest_m = 0.0;  // its vertices' heights
+};
+
 struct SceneSummary {
   std::string name;
   std::size_t buildings = 0;
@@ -27,13 +36,15 @@ struct SceneSummary {
   AreaBySurfaceKind area;      // summed over patches
   double party_wall_m2 = 0.0;  // hidden where buildings touch (mesh/shared_walls.h), both sides
   scene::Georeference georeference;
+  std::optional<TerrainSummary> terrain;
 };
 
 SceneSummary summarize(const scene::Scene& scene, const mesh::Mesh& mesh);
 
 // {"name":..., "buildings":N, "faces":N, "patches":N, "triangles":N, "sensors":N,
 //  "area_m2":{"wall":A, "roof":A, "ground":A, "free":A}, "party_wall_m2":A,
-//  "crs":"EPSG:7415", "origin_m":[x, y, z]}
+//  "crs":"EPSG:7415", "origin_m":[x, y, z]}, and with a terrain "terrain":{"source":...,
+//  "triangles":N, "ground_faces":N, "lowest_m":z, "highest_m":z}
 std::string summary_json(const SceneSummary& summary);
 // Aligned lines for people.
 std::string summary_text(const SceneSummary& summary);

@@ -183,6 +183,34 @@ TEST_F(Run, GothenburgCanyonWithTheGothenburgEpw) {
   EXPECT_GT(day_sum, 0.0);
 }
 
+// SOLWEIG's Gustav Adolfs torg rasters imported as a user would: the buildings stand on the
+// DEM's terrain, and a day runs with the energy balance closed on every sloping ground face.
+TEST_F(Run, GustavAdolfsTorgRastersRunOnTheirTerrain) {
+  UR_REQUIRE_THIRD_PARTY_DATA(dsm, "measurements/gothenburg/gustav_adolfs/DSM_GA.tif");
+  const std::filesystem::path folder = dsm.parent_path();
+  const auto scene = dir_ / "ga.xml";
+  const auto imported =
+      run_urbanray("import raster " + dsm.string() + " --dem " + (folder / "DEM_GA.tif").string() +
+                   " --landcover " + (folder / "LC_GA.tif").string() + " -o " + scene.string());
+  ASSERT_EQ(imported.exit_code, 0) << imported.output;
+  std::string xml = read_file(scene);
+  ASSERT_NE(xml.find("<terrain dem="), std::string::npos) << xml;
+  xml.replace(xml.find("patch_size_m=\"1\""), std::string("patch_size_m=\"1\"").size(),
+              "patch_size_m=\"4\"");
+  std::ofstream(scene) << xml;
+  const auto info = nlohmann::json::parse(run_urbanray("info --json " + scene.string()).output);
+  const auto& terrain = info.at("terrain");
+  EXPECT_EQ(terrain.at("triangles").get<int>(), 2 * 116 * 104);  // two per DEM cell
+  EXPECT_GT(terrain.at("ground_faces").get<int>(), 0);
+  EXPECT_LT(terrain.at("lowest_m").get<double>(), terrain.at("highest_m").get<double>());
+  const auto out = dir_ / "ga-run";
+  const auto result = run_urbanray("run " + scene.string() + " --out " + out.string() + kQuick +
+                                   " --spin-up-days 0");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const auto summary = nlohmann::json::parse(read_file(out / "summary.json"));
+  EXPECT_LT(summary.at("max_energy_residual_W_m2").get<double>(), 0.01);
+}
+
 TEST_F(Run, RefusesASceneWithoutTimeAndWritesNothing) {
   const auto scene = dir_ / "untimed.xml";
   std::ofstream(scene)
