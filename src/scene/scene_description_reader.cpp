@@ -139,6 +139,25 @@ WeatherDescription read_weather(const XmlFile& source, pugi::xml_node node) {
   return weather;
 }
 
+// Children <tag KEY="..." is="a material"/> (land-cover classes, model materials, ground
+// covers): a table from what the data calls something to the material it is.
+template <typename Entry, typename Key>
+std::vector<Entry> read_material_table(const XmlFile& source,
+                                       const std::vector<pugi::xml_node>& nodes,
+                                       const char* key_attribute, Located<Key> Entry::*key) {
+  std::vector<Entry> entries;
+  entries.reserve(nodes.size());
+  for (const pugi::xml_node node : nodes) {
+    XmlElementReader reader(source, node);
+    Entry entry;
+    entry.*key = reader.required_attribute<Key>(key_attribute);
+    entry.material = reader.required_attribute<std::string>("is");
+    reader.finish();
+    entries.push_back(std::move(entry));
+  }
+  return entries;
+}
+
 LandCoverDescription read_landcover(const XmlFile& source, pugi::xml_node node) {
   XmlElementReader reader(source, node);
   LandCoverDescription landcover;
@@ -146,14 +165,8 @@ LandCoverDescription read_landcover(const XmlFile& source, pugi::xml_node node) 
   landcover.raster = reader.required_attribute<std::string>("raster");
   const auto classes = reader.children("class");
   reader.finish();
-  for (const pugi::xml_node entry : classes) {
-    XmlElementReader entry_reader(source, entry);
-    LandCoverDescription::ClassEntry mapped;
-    mapped.value = entry_reader.required_attribute<std::int64_t>("value");
-    mapped.material = entry_reader.required_attribute<std::string>("is");
-    entry_reader.finish();
-    landcover.classes.push_back(std::move(mapped));
-  }
+  landcover.classes =
+      read_material_table(source, classes, "value", &LandCoverDescription::ClassEntry::value);
   return landcover;
 }
 
@@ -255,22 +268,10 @@ BuildingsDescription read_buildings(const XmlFile& source, pugi::xml_node node) 
     const auto entries = city_reader.children("material");
     const auto covers = city_reader.children("cover");
     city_reader.finish();
-    for (const pugi::xml_node entry : covers) {
-      XmlElementReader entry_reader(source, entry);
-      CityModelDescription::CoverMapEntry mapped;
-      mapped.type = entry_reader.required_attribute<std::string>("type");
-      mapped.material = entry_reader.required_attribute<std::string>("is");
-      entry_reader.finish();
-      model.covers.push_back(std::move(mapped));
-    }
-    for (const pugi::xml_node entry : entries) {
-      XmlElementReader entry_reader(source, entry);
-      CityModelDescription::MaterialMapEntry mapped;
-      mapped.model_name = entry_reader.required_attribute<std::string>("obj");
-      mapped.material = entry_reader.required_attribute<std::string>("is");
-      entry_reader.finish();
-      model.materials.push_back(std::move(mapped));
-    }
+    model.materials = read_material_table(source, entries, "obj",
+                                          &CityModelDescription::MaterialMapEntry::model_name);
+    model.covers =
+        read_material_table(source, covers, "type", &CityModelDescription::CoverMapEntry::type);
     model.label = xml_attribute_label("city", "file", model.file.text);
     buildings.cities.push_back(std::move(model));
   }
