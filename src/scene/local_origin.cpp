@@ -73,6 +73,7 @@ void move_to_local_origin(Scene& scene, const Vec3& origin) {
     scene.canopy_height = std::move(moved);
   }
   for (Building& building : scene.buildings) {
+    if (building.surface_top_m) *building.surface_top_m -= origin.z;
     for (Vec2& p : building.footprint_m) p = p - flat;
     for (auto& hole : building.footprint_holes_m) {
       for (Vec2& p : hole) p = p - flat;

@@ -65,13 +65,14 @@ std::vector<Building> raster_buildings(const RasterGrid& dsm, const RasterGrid& 
 
   // Step 2: regions, 4-connected cells of one level (a flood fill with an explicit stack).
   std::vector<std::int32_t> label(cells, 0);
-  std::vector<double> sum_height(1, 0.0);
+  std::vector<double> sum_height(1, 0.0), sum_surface(1, 0.0);
   std::vector<std::size_t> count(1, 0);
   std::vector<std::size_t> stack;
   for (std::size_t start = 0; start < cells; ++start) {
     if (level[start] < 0 || label[start] != 0) continue;
     const auto region = static_cast<std::int32_t>(sum_height.size());
     sum_height.push_back(0.0);
+    sum_surface.push_back(0.0);
     count.push_back(0);
     label[start] = region;
     stack.push_back(start);
@@ -79,6 +80,7 @@ std::vector<Building> raster_buildings(const RasterGrid& dsm, const RasterGrid& 
       const std::size_t i = stack.back();
       stack.pop_back();
       sum_height[region] += height[i];
+      sum_surface[region] += dsm.values[i];
       ++count[region];
       const int column = static_cast<int>(i % columns);
       const int row = static_cast<int>(i / columns);
@@ -135,6 +137,7 @@ std::vector<Building> raster_buildings(const RasterGrid& dsm, const RasterGrid& 
     building.attributes.source_id = "raster region " + std::to_string(region);
     building.height_m = sum_height[region] / static_cast<double>(count[region]);
     building.attributes.measured_height_m = building.height_m;
+    building.surface_top_m = sum_surface[region] / static_cast<double>(count[region]);
     building.wall_material = catalog.default_wall();
     building.roof_material = catalog.default_roof();
     building.footprint_m = ring_points(*polygon->getExteriorRing());

@@ -113,6 +113,10 @@ struct Building {
   // ground_height_m stands on the ground (its footprint is cut out of it, its walls start at
   // the terrain); its height_m is above that lowest point.
   double ground_height_m = 0.0;
+  // The roof's height in the data's own heights, when the source measures it (a raster
+  // region's mean DSM height): on a terrain the building reaches it, its height_m measured
+  // from the ground it stands on up to there.
+  std::optional<double> surface_top_m;
   // Direction of the roof's u axis, counter-clockwise from east: a box's rotation_deg, 0 for
   // footprint buildings.
   double roof_u_axis_deg = 0.0;

@@ -105,7 +105,12 @@ void add_terrain(const SceneDescription& description, Scene& scene,
     building.ground_height_m = *lowest_m;
     // A city building keeps the model's heights; a footprint building's base is above the
     // ground it stands on.
-    if (building.hull.empty()) building.base_height_m += *lowest_m;
+    if (!building.hull.empty()) continue;
+    building.base_height_m += *lowest_m;
+    // A raster building keeps its roof where the DSM has it, however the ground slopes
+    // under it (its cells' mean height above the DEM would put the roof lower on a slope).
+    if (building.surface_top_m && *building.surface_top_m - building.base_height_m > 0.0)
+      building.height_m = *building.surface_top_m - building.base_height_m;
   }
   if (off_terrain > 0 && warnings) {
     warnings->push_back(element.where.to_string() + ": <terrain>: " + std::to_string(off_terrain) +

@@ -161,6 +161,7 @@ TEST_F(Rasters, ImportWritesASceneOfTheSameBuildings) {
             std::string::npos)
       << text;
   EXPECT_NE(text.find("<landcover raster=\"lc.tif\""), std::string::npos) << text;
+  EXPECT_NE(text.find("<terrain dem=\"dem.tif\""), std::string::npos) << text;
   std::ofstream(scene_path) << text;
   std::vector<std::string> warnings;
   const Scene imported = load_scene(scene_path, warnings);

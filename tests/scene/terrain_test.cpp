@@ -14,6 +14,7 @@
 #include "geotiff_writer.h"
 #include "mesh/face_builder.h"
 #include "mesh/mesh.h"
+#include "scene/city_import.h"
 #include "scene/footprint.h"
 #include "scene/scene_loader.h"
 #include "scene/terrain.h"
@@ -109,6 +110,22 @@ TEST_F(Terrains, ABuildingOnASlopeStandsOnItsLowestPointAndItsWallsFollowTheGrou
   EXPECT_EQ(mesh.faces.back().outline.excluded.size(), 1u);
 }
 
+TEST_F(Terrains, ARasterBuildingOnASlopeKeepsItsRoofWhereTheDsmHasIt) {
+  // A 6 x 6 m block (cells 3-5 both ways) 10 m above the sloping DEM.
+  ASSERT_TRUE(testing::write_tiff(folder_ / "dsm.tif", {}, [](int column, int row) {
+    const bool block = column >= 3 && column <= 5 && row >= 3 && row <= 5;
+    return sloping_dem(column, row) + (block ? 10.0 : 0.0);
+  }));
+  const Scene scene = load(
+      "<terrain dem=\"slope.tif\"/><buildings><raster dsm=\"dsm.tif\" dem=\"slope.tif\"/>"
+      "</buildings>");
+  ASSERT_EQ(scene.buildings.size(), 1u);
+  const Building& building = scene.buildings[0];
+  // It stands on the ground at its west wall (x = 6 m) and reaches the cells' mean DSM height.
+  EXPECT_NEAR(building.base_height_m, 5.0 + kSlope * 6.0, 1e-5);
+  EXPECT_NEAR(building.top_m(), 5.0 + kSlope * 9.0 + 10.0, 1e-5);
+}
+
 TEST_F(Terrains, AFlatDemMeshesAsTheFlatGroundDoes) {
   const std::string rest =
       "<ground x0_m=\"319000\" y0_m=\"6399976\" x1_m=\"319024\" y1_m=\"6400000\"/>"
@@ -190,11 +207,14 @@ TEST_F(Terrains, ATinReliefCarriesTheCitysBuildingsAtTheirModelHeights) {
       (scene.ground->x1_m - scene.ground->x0_m) * (scene.ground->y1_m - scene.ground->y0_m);
   EXPECT_NEAR(area_of(mesh, mesh::SurfaceKind::ground), (ground_m2 - 100.0) * norm, 1e-4);
   EXPECT_NEAR(area_of(mesh, mesh::SurfaceKind::roof), 100.0, 1e-6);
-  // The model given alone stands on its relief too.
+  // The model given alone stands on its relief too, and so does the scene import writes.
   std::vector<std::string> warnings;
   const Scene alone = load_scene(folder_ / "city.json", warnings);
   ASSERT_TRUE(alone.ground && alone.ground->terrain);
   EXPECT_NEAR(alone.buildings.at(0).base_height_m, 1.5, 1e-9);
+  const std::string text = import_city_as_scene_xml(
+      folder_ / "city.json", CityModelFormat::city_json, folder_ / "imported.xml");
+  EXPECT_NE(text.find("<terrain relief=\"city.json\""), std::string::npos) << text;
 }
 
 TEST_F(Terrains, BadTerrainElementsAreErrorsAtTheElement) {
