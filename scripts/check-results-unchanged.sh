@@ -75,6 +75,19 @@ with open(path + ".without-times", "w") as f:
 EOF
     rm "$summary"
   done
+  # Columns added after the baseline (the mean radiant temperature, 2026-12): left out.
+  find "$out" -name sensors.csv -print0 | while IFS= read -r -d '' table; do
+    python3 - "$table" <<'EOF'
+import csv, sys
+path = sys.argv[1]
+with open(path, newline="") as f:
+    rows = list(csv.reader(f))
+if rows and "Tmrt_C" in rows[0]:
+    drop = rows[0].index("Tmrt_C")
+    with open(path, "w", newline="") as f:
+        csv.writer(f, lineterminator="\n").writerows([r[:drop] + r[drop + 1:] for r in rows])
+EOF
+  done
   find "$out" -name '*.info.json' -print0 | while IFS= read -r -d '' info; do
     python3 - "$info" <<'EOF'
 import json, sys

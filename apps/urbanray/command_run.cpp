@@ -111,12 +111,14 @@ void add_run_command(CLI::App& app, CommandAction& action) {
       run.backend = options->backend;
       if (options->material_detail) run.material_detail = *options->material_detail;
       const FileLocation command_line{"command line", 0, 0};
-      if (!options->epw_path.empty()) {
-        run.weather =
-            sky::WeatherSource{sky::WeatherSourceKind::epw, options->epw_path, {}, command_line};
-      } else if (!options->umep_path.empty()) {
-        run.weather =
-            sky::WeatherSource{sky::WeatherSourceKind::umep, options->umep_path, {}, command_line};
+      if (!options->epw_path.empty() || !options->umep_path.empty()) {
+        // Another file, completed as the scene's <weather> says (its missing wind, its sky).
+        sky::WeatherSource weather = scene.weather.value_or(sky::WeatherSource{});
+        const bool from_epw = !options->epw_path.empty();
+        weather.kind = from_epw ? sky::WeatherSourceKind::epw : sky::WeatherSourceKind::umep;
+        weather.file = from_epw ? options->epw_path : options->umep_path;
+        weather.where = command_line;
+        run.weather = weather;
       }
       pipeline::Run pipeline(std::move(scene), run);
       for (const auto& warning : pipeline.warnings()) {

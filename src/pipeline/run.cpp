@@ -22,7 +22,8 @@ std::vector<radiation::SensorPoint> sensor_points(const scene::Scene& scene) {
   std::vector<radiation::SensorPoint> points;
   for (const scene::Sensor& sensor : scene.sensors) {
     points.push_back({sensor.name, sensor.position_m,
-                      sensor.type == scene::SensorType::six_directional, sensor.normal});
+                      sensor.type == scene::SensorType::six_directional, sensor.normal,
+                      sensor.rotation_deg, sensor.posture});
   }
   return points;
 }

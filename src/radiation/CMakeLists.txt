@@ -10,6 +10,7 @@ urbanray_module(radiation
     longwave.cpp
     shortwave_model.cpp
     longwave_model.cpp
+    mean_radiant_temperature.cpp
     sensor_model.cpp
   PUBLIC_DEPS urbanray::core urbanray::materials urbanray::mesh urbanray::sky
               urbanray::viewfactor urbanray::simulation

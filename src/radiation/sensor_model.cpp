@@ -1,8 +1,11 @@
 #include "radiation/sensor_model.h"
 
 #include <algorithm>
+#include <cmath>
 
+#include "core/angles.h"
 #include "core/check.h"
+#include "radiation/mean_radiant_temperature.h"
 #include "radiation/sky_patch_radiance.h"
 #include "viewfactor/view_factors.h"
 
@@ -14,6 +17,10 @@ std::optional<double> sensor_field_value(const SensorReading& reading, bool six_
   while (field < kSensorFields.size() && &kSensorFields[field] != &descriptor) ++field;
   UR_CHECK_LT(field, kSensorFields.size(), "a field of kSensorFields");
   constexpr std::size_t kDirections = kSixDirections.size();
+  if (field == kSensorFields.size() - 1) {
+    if (!six_directional) return std::nullopt;
+    return reading.mean_radiant_temperature_C;
+  }
   if (field < 2 * kDirections) {
     if (!six_directional) return std::nullopt;
     return field < kDirections ? reading.shortwave_W_m2[field]
@@ -21,6 +28,17 @@ std::optional<double> sensor_field_value(const SensorReading& reading, bool six_
   }
   if (six_directional) return std::nullopt;
   return field == 2 * kDirections ? reading.plane_shortwave_W_m2 : reading.plane_longwave_W_m2;
+}
+
+std::array<Vec3, 6> six_directions(double rotation_deg) {
+  if (rotation_deg == 0.0) return kSixDirections;
+  const double c = std::cos(radians(rotation_deg)), s = std::sin(radians(rotation_deg));
+  std::array<Vec3, 6> turned = kSixDirections;
+  for (std::size_t d = 2; d < turned.size(); ++d) {
+    const Vec3 v = kSixDirections[d];
+    turned[d] = {c * v.x - s * v.y, s * v.x + c * v.y, 0.0};
+  }
+  return turned;
 }
 
 SensorModel::SensorModel(std::vector<SensorPoint> sensors,
@@ -38,7 +56,8 @@ void SensorModel::setup(simulation::Simulation& simulation) {
   for (const SensorPoint& sensor : sensors_) {
     first_view_.push_back(planes.size());
     if (sensor.six_directional) {
-      for (const Vec3& facing : kSixDirections) planes.push_back({sensor.position_m, facing});
+      for (const Vec3& facing : six_directions(sensor.rotation_deg))
+        planes.push_back({sensor.position_m, facing});
     } else {
       planes.push_back({sensor.position_m, normalize(sensor.normal)});
     }
@@ -96,12 +115,15 @@ void SensorModel::step(simulation::Simulation& simulation, const simulation::Ste
     const bool sun_visible = blocked[s] == 0;
     const std::size_t first = first_view_[s];
     if (sensors_[s].six_directional) {
-      for (std::size_t d = 0; d < kSixDirections.size(); ++d) {
-        const Received in = received(views_[first + d], kSixDirections[d], sun_visible,
-                                     outgoing_shortwave, outgoing_longwave);
+      const std::array<Vec3, 6> facings = six_directions(sensors_[s].rotation_deg);
+      for (std::size_t d = 0; d < facings.size(); ++d) {
+        const Received in = received(views_[first + d], facings[d], sun_visible, outgoing_shortwave,
+                                     outgoing_longwave);
         reading.shortwave_W_m2[d] = in.shortwave_W_m2;
         reading.longwave_W_m2[d] = in.longwave_W_m2;
       }
+      reading.mean_radiant_temperature_C = mean_radiant_temperature_C(
+          reading.shortwave_W_m2, reading.longwave_W_m2, sensors_[s].posture);
     } else {
       const Received in = received(views_[first], normalize(sensors_[s].normal), sun_visible,
                                    outgoing_shortwave, outgoing_longwave);

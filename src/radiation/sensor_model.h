@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "core/body_posture.h"
 #include "core/physics_settings.h"
 #include "core/vec.h"
 #include "radiation/longwave_model.h"
@@ -38,11 +39,17 @@ struct SensorPoint {
   Vec3 position_m;
   bool six_directional = false;
   Vec3 normal{0, 0, 1};  // plane sensors: the way the plane faces
+  // Six-directional sensors: the arms turned counter-clockwise seen from above, and the
+  // posture its mean radiant temperature is for.
+  double rotation_deg = 0.0;
+  Posture posture = Posture::standing;
 };
 
 // Facing of the six planes, in the order down (from above), up, north, east, south, west.
 inline constexpr std::array<Vec3, 6> kSixDirections = {
     Vec3{0, 0, 1}, Vec3{0, 0, -1}, Vec3{0, 1, 0}, Vec3{1, 0, 0}, Vec3{0, -1, 0}, Vec3{-1, 0, 0}};
+// The six facings of a sensor whose arms are turned by rotation_deg counter-clockwise.
+std::array<Vec3, 6> six_directions(double rotation_deg);
 
 struct SensorReading {
   std::size_t step = 0;  // simulation step (spin-up steps are not recorded)
@@ -53,13 +60,16 @@ struct SensorReading {
   // Plane sensors: received by the plane.
   double plane_shortwave_W_m2 = 0.0;
   double plane_longwave_W_m2 = 0.0;
+  // Six-directional sensors: the mean radiant temperature (mean_radiant_temperature.h).
+  double mean_radiant_temperature_C = 0.0;
 };
 
 // The fields a sensor publishes each step (simulation/field_descriptor.h), in the order of
 // sensors.csv's columns: K (shortwave) and L (longwave) received from above (down), below
 // (up), north, east, south and west by a six-directional sensor, then the irradiance on a
-// plane sensor's plane. A sensor has the first twelve or the last two.
-inline constexpr std::array<simulation::FieldDescriptor, 14> kSensorFields{
+// plane sensor's plane, then a six-directional sensor's mean radiant temperature. A sensor has
+// the first twelve and the last, or the two between.
+inline constexpr std::array<simulation::FieldDescriptor, 15> kSensorFields{
     simulation::sensor_field(
         "Kdown", "W/m2", "shortwave from above",
         "shortwave received from above by the upward-facing plane of a six-directional sensor"),
@@ -100,6 +110,10 @@ inline constexpr std::array<simulation::FieldDescriptor, 14> kSensorFields{
                              "shortwave received by a plane sensor"),
     simulation::sensor_field("longwave", "W/m2", "longwave on the plane",
                              "longwave received by a plane sensor"),
+    simulation::sensor_field(
+        "Tmrt", "C", "mean radiant temperature",
+        "mean radiant temperature of a person at a six-directional sensor (six-directional "
+        "method, Thorsson et al. 2007)"),
 };
 
 // The value of a field of kSensorFields in a reading of a sensor of that kind; nothing for the

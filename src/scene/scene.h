@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/body_posture.h"
 #include "core/file_location.h"
 #include "core/physics_settings.h"
 #include "core/vec.h"
@@ -147,6 +148,10 @@ struct Sensor {
   Vec3 position_m;
   SensorType type = SensorType::plane;
   Vec3 normal{0, 0, 1};  // unit; the plane's facing direction (plane sensors)
+  // Six-directional sensors: the arms turned counter-clockwise seen from above by this angle
+  // (a station not aligned with north), and the posture of the person its Tmrt is for.
+  double rotation_deg = 0.0;
+  Posture posture = Posture::standing;
   FileLocation where;
 };
 

@@ -273,6 +273,23 @@ std::vector<Sensor> build_sensors(const std::vector<SensorDescription>& descript
                        description.type->label + ": unknown sensor type '" +
                            description.type->value + "'; valid: plane, six_directional");
     }
+    if (const auto& rotation = description.rotation_deg) {
+      if (sensor.type != SensorType::six_directional || !std::isfinite(rotation->value)) {
+        throw InputError(rotation->where, rotation->label +
+                                              ": rotation_deg turns the arms of a "
+                                              "six_directional sensor: a finite angle, on one");
+      }
+      sensor.rotation_deg = rotation->value;
+    }
+    if (const auto& posture = description.posture) {
+      const std::optional<Posture> known = posture_from_string(posture->value);
+      if (sensor.type != SensorType::six_directional || !known) {
+        throw InputError(posture->where, posture->label +
+                                             ": the posture of a six_directional sensor's mean "
+                                             "radiant temperature; valid: standing, sphere");
+      }
+      sensor.posture = *known;
+    }
     if (const auto& normal = description.normal) {
       if (sensor.type == SensorType::six_directional) {
         throw InputError(normal->where, normal->label +

@@ -149,6 +149,8 @@ struct SensorDescription {
   Located<double> x_m, y_m, z_m;
   std::optional<Located<std::string>> type;
   std::optional<Located<Vec3>> normal;
+  std::optional<Located<double>> rotation_deg;
+  std::optional<Located<std::string>> posture;
 };
 
 // <camera name="street" eye="x y z" look_at="x y z" up="0 0 1" fov_deg="60" width="1280"
@@ -175,6 +177,7 @@ struct WeatherDescription {
   std::optional<Located<std::string>> epw, umep, clear_sky;
   std::optional<Located<double>> linke_turbidity, air_temperature_min_C, air_temperature_max_C,
       hour_of_min, hour_of_max, relative_humidity_percent, wind_speed_m_s;
+  std::optional<Located<std::string>> sky_emissivity;
 };
 
 // <building_genre>Name</building_genre> (thesis 3.2.2): a building type's name as text, its

@@ -135,6 +135,7 @@ WeatherDescription read_weather(const XmlFile& source, pugi::xml_node node) {
   weather.relative_humidity_percent =
       reader.optional_attribute<double>("relative_humidity_percent");
   weather.wind_speed_m_s = reader.optional_attribute<double>("wind_speed_m_s");
+  weather.sky_emissivity = reader.optional_attribute<std::string>("sky_emissivity");
   reader.finish();
   return weather;
 }
@@ -374,6 +375,8 @@ SensorDescription read_sensor(const XmlFile& source, pugi::xml_node node) {
   sensor.z_m = reader.required_attribute<double>("z_m");
   sensor.type = reader.optional_attribute<std::string>("type");
   sensor.normal = reader.optional_attribute<Vec3>("normal");
+  sensor.rotation_deg = reader.optional_attribute<double>("rotation_deg");
+  sensor.posture = reader.optional_attribute<std::string>("posture");
   reader.finish();
   return sensor;
 }

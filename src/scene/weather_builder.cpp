@@ -74,7 +74,19 @@ sky::WeatherSource build_weather(const WeatherDescription& description,
   const bool synthetic_parameters =
       description.linke_turbidity || description.air_temperature_min_C ||
       description.air_temperature_max_C || description.hour_of_min || description.hour_of_max ||
-      description.relative_humidity_percent || description.wind_speed_m_s;
+      description.relative_humidity_percent;
+  if (description.sky_emissivity) {
+    const auto model = sky::clear_sky_emissivity_from_string(description.sky_emissivity->value);
+    if (!model) {
+      std::string valid;
+      for (const std::string& name : sky::clear_sky_emissivity_names())
+        valid += (valid.empty() ? "" : ", ") + name;
+      throw InputError(description.sky_emissivity->where,
+                       description.sky_emissivity->label + ": unknown clear-sky emissivity '" +
+                           description.sky_emissivity->value + "'; valid: " + valid);
+    }
+    source.sky_emissivity = *model;
+  }
 
   if (description.clear_sky) {
     if (description.clear_sky->value != "true") {
@@ -114,9 +126,11 @@ sky::WeatherSource build_weather(const WeatherDescription& description,
   if (synthetic_parameters) {
     throw InputError(description.where,
                      "<weather>: the clear-sky parameters (linke_turbidity, air_temperature_*, "
-                     "hour_of_*, relative_humidity_percent, wind_speed_m_s) apply only with "
-                     "clear_sky=\"true\"");
+                     "hour_of_*, relative_humidity_percent) apply only with clear_sky=\"true\"");
   }
+  // With a file, wind_speed_m_s is the wind where the file gives none.
+  source.missing_wind_speed_m_s = checked(description.wind_speed_m_s, source.missing_wind_speed_m_s,
+                                          0.0, 100.0, "wind_speed_m_s (m/s)");
   source.kind = description.epw ? sky::WeatherSourceKind::epw : sky::WeatherSourceKind::umep;
   source.file = referenced_file(scene_path, file, "weather file");
   return source;

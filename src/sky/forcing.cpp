@@ -8,11 +8,13 @@
 #include "core/number_format.h"
 #include "sky/air_temperature_cycle.h"
 #include "sky/clear_sky.h"
+#include "sky/cloud_cover.h"
 #include "sky/diffuse_split.h"
 #include "sky/epw_reader.h"
 #include "sky/sky_longwave.h"
 #include "sky/solar_position.h"
 #include "sky/umep_met_reader.h"
+#include "sky/weather_gaps.h"
 #include "sky/weather_series.h"
 
 namespace urbanray::sky {
@@ -94,21 +96,21 @@ ForcingStep from_record(const Site& site, const LocalDateTime& time, double step
     missing(record, "global, or direct normal and diffuse, irradiance");
   }
 
-  if (record.sky_longwave_W_m2) {
-    step.sky_longwave_W_m2 = *record.sky_longwave_W_m2;
-  } else {
-    const double dew_point =
-        record.dew_point_C ? *record.dew_point_C
-                           : dew_point_C(step.air_temperature_C, step.relative_humidity_percent);
-    step.sky_longwave_W_m2 =
-        energyplus_sky_longwave_W_m2(step.air_temperature_C + kKelvin, dew_point + kKelvin,
-                                     record.opaque_sky_cover_tenths.value_or(0.0));
-  }
+  // The sky longwave the file does not give is completed once the period's cloud cover is
+  // known (compute_forcing).
+  if (record.sky_longwave_W_m2) step.sky_longwave_W_m2 = *record.sky_longwave_W_m2;
   return step;
 }
 
+// The dew point of a record: the file's, else from the humidity (at least 1 %: the Magnus
+// inversion has no dew point for dry air).
+double dew_point_of(const WeatherRecord& record, const ForcingStep& step) {
+  if (record.dew_point_C) return *record.dew_point_C;
+  return dew_point_C(step.air_temperature_C, std::max(step.relative_humidity_percent, 1.0));
+}
+
 ForcingStep clear_sky_step(const Site& site, const LocalDateTime& time,
-                           const SyntheticWeather& weather) {
+                           const SyntheticWeather& weather, ClearSkyEmissivity sky_emissivity) {
   ForcingStep step;
   step.time = time;
   step.sun_time = time;
@@ -127,9 +129,9 @@ ForcingStep clear_sky_step(const Site& site, const LocalDateTime& time,
   step.dni_W_m2 = irradiance.dni_W_m2;
   step.dhi_W_m2 = irradiance.dhi_W_m2;
   step.ghi_W_m2 = irradiance.ghi_W_m2;
-  step.sky_longwave_W_m2 = energyplus_sky_longwave_W_m2(
-      step.air_temperature_C + kKelvin,
-      dew_point_C(step.air_temperature_C, step.relative_humidity_percent) + kKelvin, 0.0);
+  step.sky_longwave_W_m2 =
+      sky_longwave_W_m2(sky_emissivity, step.air_temperature_C, step.relative_humidity_percent,
+                        dew_point_C(step.air_temperature_C, step.relative_humidity_percent), 0.0);
   return step;
 }
 
@@ -163,16 +165,23 @@ std::vector<ForcingStep> compute_forcing(const Site& site, const SimulationPerio
   std::vector<ForcingStep> steps;
   const std::size_t count = period.step_count();
   steps.reserve(count);
+  std::vector<bool> measured_longwave;
+  std::vector<double> dew_points_C;
+  std::vector<StepCloud> clouds;
   if (source.kind == WeatherSourceKind::clear_sky) {
     for (std::size_t i = 0; i < count; ++i) {
-      steps.push_back(clear_sky_step(site, period.step_time(i), source.synthetic));
+      steps.push_back(
+          clear_sky_step(site, period.step_time(i), source.synthetic, source.sky_emissivity));
     }
     return steps;
   }
 
-  const WeatherSeries series = source.kind == WeatherSourceKind::epw
-                                   ? read_epw(source.file)
-                                   : read_umep_met(source.file, site.utc_offset_h);
+  WeatherSeries series = source.kind == WeatherSourceKind::epw
+                             ? read_epw(source.file)
+                             : read_umep_met(source.file, site.utc_offset_h);
+  for (std::string& gap : fill_weather_gaps(series, source.missing_wind_speed_m_s)) {
+    if (warnings) warnings->push_back(std::move(gap));
+  }
   warn_if_far(site, series, warnings);
   if (series.site.utc_offset_h && *series.site.utc_offset_h != site.utc_offset_h) {
     throw InputError(
@@ -200,6 +209,49 @@ std::vector<ForcingStep> compute_forcing(const Site& site, const SimulationPerio
                                          "of the period");
     }
     steps.push_back(from_record(site, time, period.step_min, *record));
+    const ForcingStep& step = steps.back();
+    measured_longwave.push_back(record->sky_longwave_W_m2.has_value());
+    dew_points_C.push_back(dew_point_of(*record, step));
+    StepCloud cloud;
+    if (record->opaque_sky_cover_tenths)
+      cloud.from_weather = *record->opaque_sky_cover_tenths / 10.0;
+    cloud.ghi_W_m2 = step.ghi_W_m2;
+    cloud.sun_elevation_deg = 90.0 - step.sun_zenith_deg;
+    ClearSkyParameters clear;
+    clear.elevation_m = site.elevation_m;
+    cloud.clear_sky_ghi_W_m2 =
+        ineichen_perez_clear_sky(
+            step.sun_zenith_deg,
+            day_of_year(step.sun_time.year, step.sun_time.month, step.sun_time.day), clear)
+            .ghi_W_m2;
+    clouds.push_back(cloud);
+  }
+
+  // The sky longwave the file lacks: its cloud cover, or Crawford & Duchon's estimate from the
+  // shortwave carried through the night (cloud_cover.h), under the source's clear sky.
+  const std::vector<CloudEstimate> cover = cloud_cover(clouds);
+  std::size_t estimated = 0;
+  double estimated_sum = 0.0;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (measured_longwave[i]) continue;
+    ForcingStep& step = steps[i];
+    step.sky_longwave_W_m2 =
+        sky_longwave_W_m2(source.sky_emissivity, step.air_temperature_C,
+                          step.relative_humidity_percent, dew_points_C[i], cover[i].fraction);
+    if (cover[i].source != CloudSource::weather) {
+      ++estimated;
+      estimated_sum += cover[i].fraction;
+    }
+  }
+  if (estimated > 0 && warnings) {
+    warnings->push_back(
+        series.source + ": " + std::to_string(estimated) +
+        " steps have neither sky longwave nor cloud cover in the file: the cloud fraction is "
+        "estimated from the clearness of the shortwave by day (Crawford & Duchon 1999) and "
+        "carried through the night, mean " +
+        format_number(std::round(estimated_sum / static_cast<double>(estimated) * 100.0) / 100.0) +
+        "; the sky longwave from it with the " + std::string(to_string(source.sky_emissivity)) +
+        " clear sky");
   }
   return steps;
 }

@@ -39,8 +39,12 @@ struct ForcingStep {
 //   the sun is taken at the middle of that hour, where hourly radiation totals are centred;
 //   with shorter steps at the step itself. Where the file lacks direct or diffuse irradiance,
 //   global is split by Erbs et al. (1982) (sky/diffuse_split.h); where it lacks sky longwave,
-//   the EnergyPlus clear/cloudy-sky formula (sky/sky_longwave.h) is used with the file's
-//   dew point and opaque sky cover (0 tenths when missing).
+//   the source's clear-sky emissivity with its cloud correction (sky/sky_longwave.h) is used
+//   with the file's dew point and cloud cover (EPW opaque sky cover, UMEP fcld), or where the
+//   file has no cover, the cloud fraction estimated from the shortwave's clearness by day and
+//   carried through the night (sky/cloud_cover.h; a warning says so). Gaps in temperature,
+//   humidity, pressure and wind are filled first (sky/weather_gaps.h; warnings count them); a
+//   file without wind takes the source's missing_wind_speed_m_s.
 // - Clear sky: the sun at the step itself; Ineichen-Perez irradiance for the site's
 //   elevation and the source's Linke turbidity, the daily air-temperature cycle, constant
 //   humidity and wind, and EnergyPlus sky longwave for a clear sky (N = 0).

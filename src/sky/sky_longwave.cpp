@@ -1,6 +1,7 @@
 #include "sky/sky_longwave.h"
 
 #include <cmath>
+#include <utility>
 
 #include "core/check.h"
 
@@ -44,6 +45,63 @@ double brutsaert_clear_sky_emissivity(double vapour_pressure_hPa, double air_tem
   UR_CHECK(vapour_pressure_hPa >= 0.0 && air_temperature_K > 0.0,
            "vapour pressure >= 0 hPa and a positive kelvin");
   return 1.24 * std::pow(vapour_pressure_hPa / air_temperature_K, 1.0 / 7.0);
+}
+
+double prata_clear_sky_emissivity(double vapour_pressure_hPa, double air_temperature_K) {
+  UR_CHECK(vapour_pressure_hPa >= 0.0 && air_temperature_K > 0.0,
+           "vapour pressure >= 0 hPa and a positive kelvin");
+  const double w_cm = 46.5 * vapour_pressure_hPa / air_temperature_K;
+  return 1.0 - (1.0 + w_cm) * std::exp(-std::sqrt(1.2 + 3.0 * w_cm));
+}
+
+double konzelmann_clear_sky_emissivity(double vapour_pressure_hPa, double air_temperature_K) {
+  UR_CHECK(vapour_pressure_hPa >= 0.0 && air_temperature_K > 0.0,
+           "vapour pressure >= 0 hPa and a positive kelvin");
+  return 0.23 + 0.484 * std::pow(100.0 * vapour_pressure_hPa / air_temperature_K, 1.0 / 8.0);
+}
+
+namespace {
+constexpr std::pair<ClearSkyEmissivity, std::string_view> kEmissivityNames[] = {
+    {ClearSkyEmissivity::clark_allen, "clark_allen"},
+    {ClearSkyEmissivity::brutsaert, "brutsaert"},
+    {ClearSkyEmissivity::prata, "prata"},
+    {ClearSkyEmissivity::konzelmann, "konzelmann"},
+};
+}  // namespace
+
+std::string_view to_string(ClearSkyEmissivity model) {
+  for (const auto& [m, name] : kEmissivityNames) {
+    if (m == model) return name;
+  }
+  return "clark_allen";
+}
+
+std::optional<ClearSkyEmissivity> clear_sky_emissivity_from_string(std::string_view name) {
+  for (const auto& [m, known] : kEmissivityNames) {
+    if (known == name) return m;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> clear_sky_emissivity_names() {
+  std::vector<std::string> names;
+  for (const auto& [m, name] : kEmissivityNames) names.emplace_back(name);
+  return names;
+}
+
+double sky_longwave_W_m2(ClearSkyEmissivity model, double air_temperature_C,
+                         double relative_humidity_pct, double dew_point_C, double cloud_fraction) {
+  UR_CHECK(cloud_fraction >= 0.0 && cloud_fraction <= 1.0, "cloud fraction in 0..1");
+  const double t_K = air_temperature_C + kZeroCelsius_K;
+  if (model == ClearSkyEmissivity::clark_allen) {
+    return energyplus_sky_longwave_W_m2(t_K, dew_point_C + kZeroCelsius_K, 10.0 * cloud_fraction);
+  }
+  const double e_hPa = vapour_pressure_hPa(air_temperature_C, relative_humidity_pct);
+  const double clear =
+      model == ClearSkyEmissivity::brutsaert ? brutsaert_clear_sky_emissivity(e_hPa, t_K)
+      : model == ClearSkyEmissivity::prata   ? prata_clear_sky_emissivity(e_hPa, t_K)
+                                             : konzelmann_clear_sky_emissivity(e_hPa, t_K);
+  return cloudy_sky_emissivity(clear, cloud_fraction) * black_body_exitance_W_m2(t_K);
 }
 
 double cloudy_sky_emissivity(double clear_sky_emissivity, double cloud_fraction) {

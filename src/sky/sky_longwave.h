@@ -3,6 +3,12 @@
 // the Crawford & Duchon cloud correction; plus the humidity helpers they need.
 #pragma once
 
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
 #include "core/physical_constants.h"
 
 namespace urbanray::sky {
@@ -39,6 +45,34 @@ double brutsaert_clear_sky_emissivity(double vapour_pressure_hPa, double air_tem
 // radiation", J. Appl. Meteor. 38, 474-480: eps = c + (1 - c) eps_clear, c the cloud
 // fraction 0..1 (clouds radiate as black bodies at air temperature).
 double cloudy_sky_emissivity(double clear_sky_emissivity, double cloud_fraction);
+
+// Prata, A. J. (1996), "A new long-wave formula for estimating downward clear-sky radiation
+// at the surface", Q. J. R. Meteorol. Soc. 122, 1127-1151: eps = 1 - (1 + w) exp(-(1.2 +
+// 3 w)^(1/2)), w = 46.5 e / T the precipitable water in cm, e in hPa, T in K.
+double prata_clear_sky_emissivity(double vapour_pressure_hPa, double air_temperature_K);
+
+// Konzelmann, T., van de Wal, R. S. W., Greuell, W., Bintanja, R., Henneken, E. A. C. &
+// Abe-Ouchi, A. (1994), "Parameterization of global and longwave incoming radiation for the
+// Greenland Ice Sheet", Global Planet. Change 9, 143-164: eps = 0.23 + 0.484 (e / T)^(1/8),
+// e in Pa, T in K.
+double konzelmann_clear_sky_emissivity(double vapour_pressure_hPa, double air_temperature_K);
+
+// The clear-sky emissivity a weather source completes its sky longwave with
+// (<weather sky_emissivity=...>).
+enum class ClearSkyEmissivity : std::uint8_t {
+  clark_allen,  // EnergyPlus's (above), with Walton's cloud factor: the default
+  brutsaert,
+  prata,
+  konzelmann,
+};
+std::string_view to_string(ClearSkyEmissivity model);
+std::optional<ClearSkyEmissivity> clear_sky_emissivity_from_string(std::string_view name);
+std::vector<std::string> clear_sky_emissivity_names();
+
+// The sky's downwelling longwave, W/m2, for a cloud fraction 0..1: Clark & Allen with
+// Walton's factor (N = 10 x the fraction, in tenths), the others with Crawford & Duchon's.
+double sky_longwave_W_m2(ClearSkyEmissivity model, double air_temperature_C,
+                         double relative_humidity_pct, double dew_point_C, double cloud_fraction);
 
 // L = eps sigma T^4 with Brutsaert's clear-sky emissivity and the Crawford & Duchon cloud
 // correction.

@@ -168,6 +168,8 @@ class UmepParser {
     record.pressure_Pa = value(line, words, 12, "kPa", 30, 110, 1000.0);
     record.global_horizontal_W_m2 = value(line, words, 14, "W/m2", 0, kMaxIrradiance);
     record.sky_longwave_W_m2 = value(line, words, 16, "W/m2", 0, kMaxIrradiance);
+    // fcld, the cloud fraction 0..1, as tenths of opaque sky cover (EPW's unit).
+    record.opaque_sky_cover_tenths = value(line, words, 17, "fraction", 0, 1, 10.0);
     record.diffuse_horizontal_W_m2 = value(line, words, 21, "W/m2", 0, kMaxIrradiance);
     record.direct_normal_W_m2 = value(line, words, 22, "W/m2", 0, kMaxIrradiance);
     record.wind_direction_deg = value(line, words, 23, "deg", 0, 360);

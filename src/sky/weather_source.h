@@ -7,6 +7,8 @@
 #include "core/file_location.h"
 #include "sky/air_temperature_cycle.h"
 #include "sky/clear_sky.h"
+#include "sky/sky_longwave.h"
+#include "sky/weather_gaps.h"
 
 namespace urbanray::sky {
 
@@ -25,6 +27,10 @@ struct WeatherSource {
   WeatherSourceKind kind = WeatherSourceKind::clear_sky;
   std::filesystem::path file;  // epw and umep: resolved relative to the scene file
   SyntheticWeather synthetic;  // clear_sky
+  // Files: the wind where the file gives none in any row (weather_gaps.h).
+  double missing_wind_speed_m_s = kMissingWindSpeed_m_s;
+  // How the sky's longwave is completed where the weather does not give it (sky_longwave.h).
+  ClearSkyEmissivity sky_emissivity = ClearSkyEmissivity::clark_allen;
   FileLocation where;
 };
 

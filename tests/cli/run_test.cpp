@@ -64,7 +64,7 @@ class Run : public ::testing::Test {
 };
 
 // Columns of sensors.csv (after time, sensor): K down, up, n, e, s, w, then L, then planes.
-constexpr int kKdown = 2, kKup = 3, kLdown = 8, kPlaneK = 14, kPlaneL = 15;
+constexpr int kKdown = 2, kKup = 3, kLdown = 8, kPlaneK = 14, kPlaneL = 15, kTmrt = 16;
 
 TEST_F(Run, GothenburgCanyonWritesEveryOutput) {
   const auto out = dir_ / "canyon";
@@ -95,7 +95,7 @@ TEST_F(Run, GothenburgCanyonWritesEveryOutput) {
   const auto sensors = lines_of(read_file(out / "sensors.csv"));
   EXPECT_EQ(sensors.at(0),
             "time,sensor,Kdown_W_m2,Kup_W_m2,Kn_W_m2,Ke_W_m2,Ks_W_m2,Kw_W_m2,Ldown_W_m2,"
-            "Lup_W_m2,Ln_W_m2,Le_W_m2,Ls_W_m2,Lw_W_m2,shortwave_W_m2,longwave_W_m2");
+            "Lup_W_m2,Ln_W_m2,Le_W_m2,Ls_W_m2,Lw_W_m2,shortwave_W_m2,longwave_W_m2,Tmrt_C");
   ASSERT_EQ(sensors.size(), 1u + 144u * 4u);
   EXPECT_EQ(split(sensors[1]).at(0), "2003-07-30T00:00:00+01:00");
   EXPECT_EQ(split(sensors.back()).at(0), "2003-08-01T23:30:00+01:00");
@@ -160,6 +160,19 @@ TEST_F(Run, GothenburgCanyonShowsTheSunAndTheNight) {
   EXPECT_GT(value("station", "12:00", kKdown), 4.0 * value("station", "12:00", kKup));
   EXPECT_GT(value("station", "12:00", kKdown), 300.0);
   EXPECT_GT(value("station", "12:00", kLdown), value("station", "01:00", kLdown));
+  // Its mean radiant temperature: at night a weighted mean of what the six directions radiate,
+  // so between the coldest and the warmest of their brightness temperatures; by day, in the
+  // sun, far above the night's.
+  double coldest_C = 1e9, warmest_C = -1e9;
+  for (int d = 0; d < 6; ++d) {
+    const double t_C =
+        std::pow(value("station", "01:00", kLdown + d) / 5.670374419e-8, 0.25) - 273.15;
+    coldest_C = std::min(coldest_C, t_C);
+    warmest_C = std::max(warmest_C, t_C);
+  }
+  EXPECT_GT(value("station", "01:00", kTmrt), coldest_C);
+  EXPECT_LT(value("station", "01:00", kTmrt), warmest_C);
+  EXPECT_GT(value("station", "12:00", kTmrt), value("station", "01:00", kTmrt) + 10.0);
 }
 
 TEST_F(Run, GothenburgCanyonWithTheGothenburgEpw) {

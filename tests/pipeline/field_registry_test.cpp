@@ -36,7 +36,8 @@ TEST(FieldRegistry, TheSensorFieldsAreSensorsCsvsColumnsInTheirOrder) {
   EXPECT_EQ(columns_of(run_fields(FieldScope::sensor)),
             (std::vector<std::string>{"Kdown_W_m2", "Kup_W_m2", "Kn_W_m2", "Ke_W_m2", "Ks_W_m2",
                                       "Kw_W_m2", "Ldown_W_m2", "Lup_W_m2", "Ln_W_m2", "Le_W_m2",
-                                      "Ls_W_m2", "Lw_W_m2", "shortwave_W_m2", "longwave_W_m2"}));
+                                      "Ls_W_m2", "Lw_W_m2", "shortwave_W_m2", "longwave_W_m2",
+                                      "Tmrt_C"}));
 }
 
 TEST(FieldRegistry, NamesColumnsAndModesAreUniqueAndEveryFieldIsDescribed) {

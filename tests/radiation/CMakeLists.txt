@@ -6,6 +6,8 @@ urbanray_test(urbanray_radiation_tests
     equilibrium_test.cpp
     open_ground_test.cpp
     sky_patch_radiance_test.cpp
+    mean_radiant_temperature_test.cpp
+    sensor_directions_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/viewfactor/view_factor_scenes.cpp
   DEPS urbanray::radiation urbanray::viewfactor urbanray::mesh urbanray::rt urbanray::sky)
 target_include_directories(urbanray_radiation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -136,8 +136,11 @@ TEST(SceneWeather, Errors) {
   EXPECT_TRUE(
       scene_fails(scene_with("  <weather epw=\"w.epw\" linke_turbidity=\"3\"/>\n"), 2, 3,
                   "<weather>: the clear-sky parameters (linke_turbidity, air_temperature_*, "
-                  "hour_of_*, relative_humidity_percent, wind_speed_m_s) apply only with "
-                  "clear_sky=\"true\""));
+                  "hour_of_*, relative_humidity_percent) apply only with clear_sky=\"true\""));
+  EXPECT_TRUE(
+      scene_fails(scene_with("  <weather epw=\"w.epw\" sky_emissivity=\"idso\"/>\n"), 2, 24,
+                  "<weather sky_emissivity=\"idso\">: unknown clear-sky emissivity 'idso'; valid: "
+                  "clark_allen, brutsaert, prata, konzelmann"));
   EXPECT_TRUE(scene_fails(scene_with("  <weather clear_sky=\"true\" air_temperature_min_C=\"30\" "
                                      "air_temperature_max_C=\"20\"/>\n"),
                           2, 3, "<weather>: air_temperature_max_C is below air_temperature_min_C"));

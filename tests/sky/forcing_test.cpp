@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "core/input_error.h"
+#include "core/physical_constants.h"
 #include "sky/air_temperature_cycle.h"
 #include "sky/epw_reader.h"
 #include "sky/sky_longwave.h"
@@ -129,6 +130,32 @@ TEST(Forcing, ShortStepsHoldRadiationInterpolateTemperatureAndUseTheStepsSun) {
   EXPECT_NEAR(steps[1].air_temperature_C,
               0.5 * (*hour11.air_temperature_C + *hour12.air_temperature_C), 1e-9);
   EXPECT_EQ(format_iso(steps[1].sun_time), format_iso(steps[1].time));
+}
+
+TEST(Forcing, AMetFileWithoutWindOrCloudsIsCompletedAndSaysSo) {
+  // SOLWEIG's Gustav Adolfs torg file has neither wind, nor sky longwave, nor cloud cover.
+  UR_REQUIRE_THIRD_PARTY_DATA(met_file, kGothenburgMetFile);
+  const WeatherSource source = file_source(WeatherSourceKind::umep, met_file);
+  std::vector<std::string> warnings;
+  const std::vector<ForcingStep> steps = compute_forcing(
+      kGothenburgSite, period("2006-07-26T01:00", "2006-07-26T23:00", 60, 1.0), source, &warnings);
+  bool wind_said = false, clouds_said = false;
+  for (const std::string& w : warnings) {
+    wind_said |= w.find("no row gives a wind speed: the wind is 2 m/s") != std::string::npos;
+    clouds_said |= w.find("Crawford & Duchon 1999") != std::string::npos;
+  }
+  EXPECT_TRUE(wind_said);
+  EXPECT_TRUE(clouds_said);
+  for (const ForcingStep& step : steps) {
+    EXPECT_DOUBLE_EQ(step.wind_speed_m_s, 2.0);
+    // Clouds only add to the clear sky's longwave, up to a black sky at air temperature.
+    const double clear = energyplus_sky_longwave_W_m2(
+        step.air_temperature_C + 273.15,
+        dew_point_C(step.air_temperature_C, step.relative_humidity_percent) + 273.15, 0.0);
+    EXPECT_GE(step.sky_longwave_W_m2, clear - 1e-9);
+    EXPECT_LE(step.sky_longwave_W_m2,
+              black_body_exitance_W_m2(step.air_temperature_C + 273.15) * 1.0001);
+  }
 }
 
 TEST(Forcing, FileThatDoesNotCoverThePeriodIsAnError) {

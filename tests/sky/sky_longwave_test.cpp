@@ -66,6 +66,39 @@ TEST(BrutsaertSkyLongwave, MatchesHandValues) {
               kStefanBoltzmann_W_m2_K4 * std::pow(293.15, 4.0), 1e-9);
 }
 
+TEST(ClearSkyEmissivity, PrataAndKonzelmannByHand) {
+  // e = 14 hPa, T = 293.15 K. Prata (1996): w = 46.5 x 14 / 293.15 = 2.22071 cm,
+  // eps = 1 - 3.22071 exp(-sqrt(1.2 + 6.66212)) = 0.804920. Konzelmann et al. (1994):
+  // eps = 0.23 + 0.484 (1400 / 293.15)^(1/8) = 0.818471.
+  EXPECT_NEAR(prata_clear_sky_emissivity(14.0, 293.15), 0.804920, 1e-6);
+  EXPECT_NEAR(konzelmann_clear_sky_emissivity(14.0, 293.15), 0.818471, 1e-6);
+  // Cold dry air (5 hPa, 0 C) radiates less: 0.733287 and 0.751995.
+  EXPECT_NEAR(prata_clear_sky_emissivity(5.0, 273.15), 0.733287, 1e-6);
+  EXPECT_NEAR(konzelmann_clear_sky_emissivity(5.0, 273.15), 0.751995, 1e-6);
+}
+
+TEST(ClearSkyEmissivity, EveryModelByNameGivesTheSkyItsLongwave) {
+  // 20 C, 60 % (e = 14.02 hPa, dew point 12.0 C): the four clear skies within 0.02 of each
+  // other in emissivity (the spread of published comparisons at mid-latitude summer air),
+  // an overcast sky a black body at air temperature whichever the model.
+  const double dew_C = dew_point_C(20.0, 60.0);
+  const double black = black_body_exitance_W_m2(293.15);
+  for (const std::string& name : clear_sky_emissivity_names()) {
+    const ClearSkyEmissivity model = *clear_sky_emissivity_from_string(name);
+    EXPECT_EQ(to_string(model), name);
+    const double clear = sky_longwave_W_m2(model, 20.0, 60.0, dew_C, 0.0) / black;
+    EXPECT_GT(clear, 0.79) << name;
+    EXPECT_LT(clear, 0.83) << name;
+    if (model != ClearSkyEmissivity::clark_allen) {
+      EXPECT_NEAR(sky_longwave_W_m2(model, 20.0, 60.0, dew_C, 1.0), black, 1e-9) << name;
+    }
+  }
+  EXPECT_FALSE(clear_sky_emissivity_from_string("idso").has_value());
+  // Clark & Allen with Walton's factor is the EnergyPlus model, cover in tenths.
+  EXPECT_DOUBLE_EQ(sky_longwave_W_m2(ClearSkyEmissivity::clark_allen, 20.0, 60.0, dew_C, 0.4),
+                   energyplus_sky_longwave_W_m2(293.15, dew_C + 273.15, 4.0));
+}
+
 TEST(CloudySkyEmissivity, IsCrawfordDuchon) {
   EXPECT_NEAR(cloudy_sky_emissivity(0.7, 0.0), 0.7, 1e-15);
   EXPECT_NEAR(cloudy_sky_emissivity(0.7, 1.0), 1.0, 1e-15);
