@@ -183,6 +183,17 @@ TEST(SceneGeometryErrors, SensorTypeAndNormal) {
   EXPECT_TRUE(scene_fails(scene_with("  <sensors><sensor name=\"s\" x_m=\"0\" y_m=\"0\" z_m=\"0\" "
                                      "normal=\"0 0 0\"/></sensors>\n"),
                           2, 53, "<sensor normal=\"0 0 0\">: normal must be a nonzero vector"));
+  // rotation_deg and posture belong to six-directional sensors.
+  EXPECT_TRUE(scene_fails(scene_with("  <sensors><sensor name=\"s\" x_m=\"0\" y_m=\"0\" z_m=\"0\" "
+                                     "rotation_deg=\"18\"/></sensors>\n"),
+                          2, 53,
+                          "<sensor rotation_deg=\"18\">: rotation_deg turns the arms of a "
+                          "six_directional sensor: a finite angle, on one"));
+  EXPECT_TRUE(scene_fails(scene_with("  <sensors><sensor name=\"s\" x_m=\"0\" y_m=\"0\" z_m=\"0\" "
+                                     "type=\"six_directional\" posture=\"lying\"/></sensors>\n"),
+                          2, 76,
+                          "<sensor posture=\"lying\">: the posture of a six_directional sensor's "
+                          "mean radiant temperature; valid: standing, sphere"));
 }
 
 TEST(SceneGeometryErrors, DuplicateAndEmptyNames) {
