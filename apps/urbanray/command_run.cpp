@@ -11,6 +11,7 @@
 #include "apps/urbanray/command.h"
 #include "apps/urbanray/output_path.h"
 #include "apps/urbanray/progress_bar.h"
+#include "core/input_error.h"
 #include "core/physics_settings.h"
 #include "output/run_directory.h"
 #include "pipeline/run.h"
@@ -30,6 +31,7 @@ void add_run_command(CLI::App& app, CommandAction& action) {
     std::optional<std::string> sky, below_horizon;
     std::optional<double> indoor_temperature_C, deep_soil_temperature_C;
     std::optional<bool> material_detail;
+    std::string outputs;
   };
   auto options = std::make_shared<Options>();
   auto* command = app.add_subcommand("run", "Run a scene over its <time> and write the results");
@@ -86,9 +88,27 @@ void add_run_command(CLI::App& app, CommandAction& action) {
       [options](std::int64_t count) { options->material_detail = count > 0; },
       "Split patches into one element per material of their building type's windows "
       "(overrides <settings material_detail>)");
+  std::string output_names;
+  for (const std::string& name : output::run_output_names())
+    output_names += (output_names.empty() ? "" : ",") + name;
+  command->add_option("--outputs", options->outputs,
+                      "Which files to write, comma-separated: " + output_names +
+                          " (default all; summary.json is always written)");
   add_backend_option(*command, options->backend);
   command->callback([options, &action] {
     action = [options] {
+      output::RunOutputs outputs;
+      if (!options->outputs.empty()) {
+        std::string unknown;
+        const std::optional<output::RunOutputs> parsed =
+            output::parse_run_outputs(options->outputs, unknown);
+        if (!parsed) {
+          std::string valid;
+          for (const std::string& name : output::run_output_names()) valid += ", " + name;
+          throw InputError("--outputs: unknown output '" + unknown + "'; valid: summary" + valid);
+        }
+        outputs = *parsed;
+      }
       scene::Scene scene = scene::load_scene(options->scene_path);
       // The scene's <physics> and <settings material_detail>, then what the command line
       // overrides.
@@ -132,7 +152,7 @@ void add_run_command(CLI::App& app, CommandAction& action) {
       // Everything that can fail on the input has run: only now touch the output folder.
       prepare_output_directory(options->output_directory);
       const std::vector<std::string> written =
-          output::write_run_directory(pipeline, options->output_directory);
+          output::write_run_directory(pipeline, options->output_directory, outputs);
       const simulation::Simulation& sim = pipeline.simulation();
       std::cout << "scene      " << pipeline.scene().name << "\n"
                 << "elements   " << pipeline.elements().elements.size() << "\n"

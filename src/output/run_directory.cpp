@@ -1,7 +1,9 @@
 #include "output/run_directory.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <optional>
+#include <utility>
 
 #include "core/atomic_file.h"
 #include "output/element_field_view.h"
@@ -54,8 +56,54 @@ std::string sensors_csv(const pipeline::Run& run) {
 
 }  // namespace
 
+namespace {
+constexpr std::pair<RunOutput, std::string_view> kRunOutputNames[] = {
+    {RunOutput::patches, "patches"},
+    {RunOutput::sensors, "sensors"},
+    {RunOutput::element_table, "element_table"},
+    {RunOutput::elements, "elements"},
+    {RunOutput::paraview, "paraview"}};
+}  // namespace
+
+std::string_view run_output_name(RunOutput output) {
+  for (const auto& [o, name] : kRunOutputNames) {
+    if (o == output) return name;
+  }
+  return "";
+}
+
+std::vector<std::string> run_output_names() {
+  std::vector<std::string> names;
+  for (const auto& [o, name] : kRunOutputNames) names.emplace_back(name);
+  return names;
+}
+
+std::optional<RunOutputs> parse_run_outputs(std::string_view list, std::string& unknown) {
+  RunOutputs outputs;
+  outputs.wanted.fill(false);
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string_view name = list.substr(start, comma - start);
+    bool found = false;
+    for (const auto& [o, known] : kRunOutputNames) {
+      if (known == name) {
+        outputs.wanted[static_cast<std::size_t>(o)] = true;
+        found = true;
+      }
+    }
+    if (!found && name != "summary") {
+      unknown = std::string(name);
+      return std::nullopt;
+    }
+    start = comma + 1;
+  }
+  return outputs;
+}
+
 std::vector<std::string> write_run_directory(const pipeline::Run& run,
-                                             const std::filesystem::path& out) {
+                                             const std::filesystem::path& out,
+                                             const RunOutputs& outputs) {
   std::vector<std::string> written;
   const auto write = [&](const std::string& relative, const std::string& text) {
     write_file_atomically(out / relative, text);
@@ -65,10 +113,18 @@ std::vector<std::string> write_run_directory(const pipeline::Run& run,
   const mesh::ElementTable& elements = run.elements();
   const pipeline::FieldRecorder& recorder = run.recorder();
 
-  write("patches.csv",
-        viewfactor_patch_table_csv(mesh, elements, run.view_factor_model().view_factors()));
-  write("sensors.csv", sensors_csv(run));
-  write("element_table.csv", element_table_csv(mesh, elements));
+  if (outputs.has(RunOutput::patches)) {
+    write("patches.csv",
+          viewfactor_patch_table_csv(mesh, elements, run.view_factor_model().view_factors()));
+  }
+  if (outputs.has(RunOutput::sensors)) write("sensors.csv", sensors_csv(run));
+  if (outputs.has(RunOutput::element_table)) {
+    write("element_table.csv", element_table_csv(mesh, elements));
+  }
+  if (!outputs.has(RunOutput::elements) && !outputs.has(RunOutput::paraview)) {
+    write("summary.json", run_summary_json(summarize_run(run)));
+    return written;
+  }
 
   std::vector<ElementSeriesColumn> columns;
   for (const simulation::FieldDescriptor* column : recorder.columns()) {
@@ -77,20 +133,23 @@ std::vector<std::string> write_run_directory(const pipeline::Run& run,
   ElementSeriesWriter series(mesh, elements, columns);
   const VtkPolyDataWriter vtk(mesh, elements);
   std::vector<PvdEntry> collection;
-  std::filesystem::create_directories(out / "paraview" / "steps");
+  const bool paraview = outputs.has(RunOutput::paraview);
+  if (paraview) std::filesystem::create_directories(out / "paraview" / "steps");
   for (std::size_t r = 0; r < recorder.recorded_steps(); ++r) {
     const std::size_t step = recorder.step_index(r);
     const std::vector<ElementFieldView> fields = recorded_fields(recorder, r);
-    series.append_step(step_time_iso(run, step), fields);
+    if (outputs.has(RunOutput::elements)) series.append_step(step_time_iso(run, step), fields);
     const std::string file = vtk_step_file_name(r);
-    write_file_atomically(out / "paraview" / file, vtk.xml(fields));
+    if (paraview) write_file_atomically(out / "paraview" / file, vtk.xml(fields));
     // Seconds since the period's start: steps are equal, so exactly (step - spin-up) * dt.
     const std::size_t period_step = step - run.simulation().spin_up_steps();
     collection.push_back({static_cast<double>(period_step) * run.simulation().step_s(), file});
   }
-  write("elements.csv", series.text());
-  write("paraview/run.pvd", vtk_pvd_xml(collection));
-  written.push_back("paraview/steps/ (" + std::to_string(collection.size()) + " .vtp files)");
+  if (outputs.has(RunOutput::elements)) write("elements.csv", series.text());
+  if (paraview) {
+    write("paraview/run.pvd", vtk_pvd_xml(collection));
+    written.push_back("paraview/steps/ (" + std::to_string(collection.size()) + " .vtp files)");
+  }
   write("summary.json", run_summary_json(summarize_run(run)));
   return written;
 }

@@ -224,6 +224,26 @@ TEST_F(Run, GustavAdolfsTorgRastersRunOnTheirTerrain) {
   EXPECT_LT(summary.at("max_energy_residual_W_m2").get<double>(), 0.01);
 }
 
+TEST_F(Run, OutputsWritesOnlyTheFilesAskedFor) {
+  const auto out = dir_ / "canyon-sensors";
+  const auto result = run_urbanray("run " + kCanyon + " --out " + out.string() + kQuick +
+                                   " --spin-up-days 0 --outputs sensors");
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(fs::exists(out / "sensors.csv"));
+  EXPECT_TRUE(fs::exists(out / "summary.json"));  // always
+  for (const char* absent : {"patches.csv", "element_table.csv", "elements.csv", "paraview"}) {
+    EXPECT_FALSE(fs::exists(out / absent)) << absent;
+  }
+  const auto bad = run_urbanray("run " + kCanyon + " --out " + (dir_ / "bad").string() +
+                                " --outputs sensors,vtk");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("--outputs: unknown output 'vtk'; valid: summary, patches, sensors, "
+                            "element_table, elements, paraview"),
+            std::string::npos)
+      << bad.output;
+  EXPECT_FALSE(fs::exists(dir_ / "bad"));
+}
+
 TEST_F(Run, RefusesASceneWithoutTimeAndWritesNothing) {
   const auto scene = dir_ / "untimed.xml";
   std::ofstream(scene)
