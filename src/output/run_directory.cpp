@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/atomic_file.h"
+#include "core/enum_names.h"
 #include "output/element_field_view.h"
 #include "output/element_series.h"
 #include "output/element_table.h"
@@ -57,26 +58,16 @@ std::string sensors_csv(const pipeline::Run& run) {
 }  // namespace
 
 namespace {
-constexpr std::pair<RunOutput, std::string_view> kRunOutputNames[] = {
-    {RunOutput::patches, "patches"},
-    {RunOutput::sensors, "sensors"},
-    {RunOutput::element_table, "element_table"},
-    {RunOutput::elements, "elements"},
-    {RunOutput::paraview, "paraview"}};
+constexpr EnumName<RunOutput> kRunOutputNames[] = {{RunOutput::patches, "patches"},
+                                                   {RunOutput::sensors, "sensors"},
+                                                   {RunOutput::element_table, "element_table"},
+                                                   {RunOutput::elements, "elements"},
+                                                   {RunOutput::paraview, "paraview"}};
 }  // namespace
 
-std::string_view run_output_name(RunOutput output) {
-  for (const auto& [o, name] : kRunOutputNames) {
-    if (o == output) return name;
-  }
-  return "";
-}
+std::string_view run_output_name(RunOutput output) { return name_of(kRunOutputNames, output); }
 
-std::vector<std::string> run_output_names() {
-  std::vector<std::string> names;
-  for (const auto& [o, name] : kRunOutputNames) names.emplace_back(name);
-  return names;
-}
+std::vector<std::string> run_output_names() { return names_of(kRunOutputNames); }
 
 std::optional<RunOutputs> parse_run_outputs(std::string_view list, std::string& unknown) {
   RunOutputs outputs;
@@ -85,14 +76,9 @@ std::optional<RunOutputs> parse_run_outputs(std::string_view list, std::string& 
   while (start <= list.size()) {
     const std::size_t comma = std::min(list.find(',', start), list.size());
     const std::string_view name = list.substr(start, comma - start);
-    bool found = false;
-    for (const auto& [o, known] : kRunOutputNames) {
-      if (known == name) {
-        outputs.wanted[static_cast<std::size_t>(o)] = true;
-        found = true;
-      }
-    }
-    if (!found && name != "summary") {
+    const std::optional<RunOutput> output = value_named(kRunOutputNames, name);
+    if (output) outputs.wanted[static_cast<std::size_t>(*output)] = true;
+    if (!output && name != "summary") {
       unknown = std::string(name);
       return std::nullopt;
     }

@@ -1,5 +1,7 @@
 #include "scene/city_model.h"
 
+#include "core/enum_names.h"
+
 namespace urbanray::scene {
 namespace {
 
@@ -13,7 +15,7 @@ std::string named(const std::vector<std::string>& ids, std::size_t count) {
 }  // namespace
 
 namespace {
-constexpr std::pair<GroundCoverType, std::string_view> kGroundCoverNames[] = {
+constexpr EnumName<GroundCoverType> kGroundCoverNames[] = {
     {GroundCoverType::road, "Road"},
     {GroundCoverType::railway, "Railway"},
     {GroundCoverType::transport_square, "TransportSquare"},
@@ -24,17 +26,11 @@ constexpr std::pair<GroundCoverType, std::string_view> kGroundCoverNames[] = {
 }  // namespace
 
 std::string_view ground_cover_type_name(GroundCoverType type) {
-  for (const auto& [t, name] : kGroundCoverNames) {
-    if (t == type) return name;
-  }
-  return "";
+  return name_of(kGroundCoverNames, type);
 }
 
 std::optional<GroundCoverType> ground_cover_type(std::string_view name) {
-  for (const auto& [t, known] : kGroundCoverNames) {
-    if (known == name) return t;
-  }
-  return std::nullopt;
+  return value_named(kGroundCoverNames, name);
 }
 
 std::vector<std::string> not_imported_warnings(const std::string& path,

@@ -1,9 +1,9 @@
 #include "sky/sky_longwave.h"
 
 #include <cmath>
-#include <utility>
 
 #include "core/check.h"
+#include "core/enum_names.h"
 
 namespace urbanray::sky {
 
@@ -61,7 +61,7 @@ double konzelmann_clear_sky_emissivity(double vapour_pressure_hPa, double air_te
 }
 
 namespace {
-constexpr std::pair<ClearSkyEmissivity, std::string_view> kEmissivityNames[] = {
+constexpr EnumName<ClearSkyEmissivity> kEmissivityNames[] = {
     {ClearSkyEmissivity::clark_allen, "clark_allen"},
     {ClearSkyEmissivity::brutsaert, "brutsaert"},
     {ClearSkyEmissivity::prata, "prata"},
@@ -69,25 +69,13 @@ constexpr std::pair<ClearSkyEmissivity, std::string_view> kEmissivityNames[] = {
 };
 }  // namespace
 
-std::string_view to_string(ClearSkyEmissivity model) {
-  for (const auto& [m, name] : kEmissivityNames) {
-    if (m == model) return name;
-  }
-  return "clark_allen";
-}
+std::string_view to_string(ClearSkyEmissivity model) { return name_of(kEmissivityNames, model); }
 
 std::optional<ClearSkyEmissivity> clear_sky_emissivity_from_string(std::string_view name) {
-  for (const auto& [m, known] : kEmissivityNames) {
-    if (known == name) return m;
-  }
-  return std::nullopt;
+  return value_named(kEmissivityNames, name);
 }
 
-std::vector<std::string> clear_sky_emissivity_names() {
-  std::vector<std::string> names;
-  for (const auto& [m, name] : kEmissivityNames) names.emplace_back(name);
-  return names;
-}
+std::vector<std::string> clear_sky_emissivity_names() { return names_of(kEmissivityNames); }
 
 double sky_longwave_W_m2(ClearSkyEmissivity model, double air_temperature_C,
                          double relative_humidity_pct, double dew_point_C, double cloud_fraction) {
