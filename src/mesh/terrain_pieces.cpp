@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <unordered_map>
 
 namespace urbanray::mesh {
@@ -58,6 +59,62 @@ std::vector<std::array<std::uint32_t, 3>> neighbours_of(const scene::Terrain& te
   return across;
 }
 
+double signed_area_of(const std::vector<Vec2>& ring) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec2 a = ring[i] - ring[0];
+    const Vec2 b = ring[(i + 1) % ring.size()] - ring[0];
+    twice += a.x * b.y - b.x * a.y;
+  }
+  return 0.5 * twice;
+}
+
+// The outline, seen from above, of a piece made of neighbouring triangles: the edges that no
+// other triangle of the piece shares, chained into rings - exact, since neighbours share
+// their vertices, and far cheaper than a polygon union. Counter-clockwise triangles give a
+// counter-clockwise outer ring and clockwise holes. None when the outline touches itself at a
+// vertex (two outline edges leave it) or has more than one outer ring; the caller then merges
+// the triangles with GEOS.
+std::optional<PolygonWithHoles> outline_of(const scene::Terrain& terrain,
+                                           const std::vector<std::uint32_t>& group,
+                                           const std::vector<std::uint32_t>& piece_of,
+                                           const std::vector<std::array<std::uint32_t, 3>>& across,
+                                           std::uint32_t piece) {
+  const auto& triangles = terrain.triangles();
+  const auto& vertices = terrain.vertices_m();
+  std::unordered_map<std::uint32_t, std::uint32_t> next;  // outline edge a -> b, by a
+  for (const std::uint32_t t : group) {
+    for (std::uint32_t k = 0; k < 3; ++k) {
+      const std::uint32_t other = across[t][k];
+      if (other != kNone && piece_of[other] == piece) continue;
+      if (!next.emplace(triangles[t][k], triangles[t][(k + 1) % 3]).second) return std::nullopt;
+    }
+  }
+  PolygonWithHoles polygon;
+  bool has_outer = false;
+  while (!next.empty()) {
+    const std::uint32_t start = next.begin()->first;
+    std::vector<Vec2> ring;
+    std::uint32_t at = start;
+    do {
+      const auto it = next.find(at);
+      if (it == next.end()) return std::nullopt;  // not closed: leave it to GEOS
+      ring.push_back({vertices[at].x, vertices[at].y});
+      at = it->second;
+      next.erase(it);
+    } while (at != start);
+    if (signed_area_of(ring) > 0.0) {
+      if (has_outer) return std::nullopt;
+      polygon.outer = std::move(ring);
+      has_outer = true;
+    } else {
+      polygon.holes.push_back(std::move(ring));
+    }
+  }
+  if (!has_outer) return std::nullopt;
+  return polygon;
+}
+
 std::vector<Vec3> lifted(const std::vector<Vec2>& ring, const HeightPlane& plane) {
   std::vector<Vec3> points;
   points.reserve(ring.size());
@@ -88,6 +145,7 @@ std::vector<TerrainPiece> terrain_pieces(const scene::Terrain& terrain, Vec2 low
 
   std::vector<TerrainPiece> pieces;
   std::vector<std::uint8_t> taken(triangles.size(), 0);
+  std::vector<std::uint32_t> piece_of(triangles.size(), kNone);
   std::vector<std::uint32_t> group, queue;
   for (std::uint32_t seed = 0; seed < triangles.size(); ++seed) {
     if (taken[seed]) continue;
@@ -103,6 +161,7 @@ std::vector<TerrainPiece> terrain_pieces(const scene::Terrain& terrain, Vec2 low
       const std::uint32_t t = queue.back();
       queue.pop_back();
       group.push_back(t);
+      piece_of[t] = seed;
       for (const std::uint32_t n : across[t]) {
         if (n == kNone || taken[n]) continue;
         const auto& v = triangles[n];
@@ -129,7 +188,10 @@ std::vector<TerrainPiece> terrain_pieces(const scene::Terrain& terrain, Vec2 low
       region.push_back(std::move(triangle));
     }
     if (!box.overlaps(ground)) continue;
-    if (region.size() > 1) region = region_union(region);
+    if (region.size() > 1) {
+      std::optional<PolygonWithHoles> outline = outline_of(terrain, group, piece_of, across, seed);
+      region = outline ? PlanarRegion{std::move(*outline)} : region_union(region);
+    }
     if (!box.inside(ground)) region = region_intersection(region, rectangle);
 
     // Step 3: the footprints on it cut out.
@@ -137,7 +199,9 @@ std::vector<TerrainPiece> terrain_pieces(const scene::Terrain& terrain, Vec2 low
     for (std::size_t f = 0; f < footprints.size(); ++f) {
       if (footprint_boxes[f].overlaps(box)) cut.push_back(footprints[f]);
     }
-    if (!cut.empty()) region = region_difference(region, region_union(cut));
+    // One footprint is cut as it is; several are merged first (they may overlap).
+    if (cut.size() == 1) region = region_difference(region, cut);
+    if (cut.size() > 1) region = region_difference(region, region_union(cut));
 
     // Step 4: lifted onto the piece's plane.
     for (const PolygonWithHoles& polygon : region) {

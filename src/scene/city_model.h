@@ -53,11 +53,12 @@ enum class GroundCoverType : std::uint8_t {
 std::string_view ground_cover_type_name(GroundCoverType type);
 std::optional<GroundCoverType> ground_cover_type(std::string_view name);
 
-// A ground cover: what the object covers seen from above, relative to reference_m.
+// A ground cover: what the object covers seen from above, relative to reference_m, as the
+// valid polygons of its surfaces (they may overlap each other).
 struct GroundCover {
   GroundCoverType type = GroundCoverType::road;
   std::string source_id;
-  PlanarRegion region_m;
+  std::vector<PolygonWithHoles> polygons_m;
 };
 
 struct CityModel {

@@ -295,7 +295,7 @@ class Reader {
   }
 
   // A ground cover (a road, a lawn, a pond): its surfaces of the highest LoD seen from
-  // above, made valid and merged. Surfaces seen edge-on (walls of a solid) add nothing.
+  // above, each made valid. Surfaces seen edge-on (walls of a solid) add nothing.
   void read_ground_cover(const std::string& id, const json& object, GroundCoverType type) {
     std::string lod;
     const json* geometry = chosen_geometry(object, lod, /*any_lod=*/true);
@@ -318,7 +318,10 @@ class Reader {
       for (PolygonWithHoles& valid : made_valid(flat)) pieces.push_back(std::move(valid));
     }
     if (pieces.empty()) return;
-    model_.ground_covers.push_back({type, id, region_union(pieces)});
+    // Not merged: the pieces are burnt onto the land cover with one material, so overlaps
+    // between them change nothing, and a union per object would cost more than the rest of
+    // the import (GEOS snap-rounds every overlay).
+    model_.ground_covers.push_back({type, id, std::move(pieces)});
   }
 
   // A surface ([ring][vertex]) with its semantic value (index into `surfaces`, or null).

@@ -74,7 +74,7 @@ void add_ground_covers(const SceneDescription& description, Scene& scene) {
     const auto materials = cover_materials(city, scene.ground->material);
     const Vec2 offset{city.model.reference_m.x, city.model.reference_m.y};
     for (const GroundCover& cover : city.model.ground_covers) {
-      for (const PolygonWithHoles& polygon : cover.region_m) {
+      for (const PolygonWithHoles& polygon : cover.polygons_m) {
         burns.push_back({ogr_polygon(polygon, offset), materials.at(cover.type)});
       }
     }
