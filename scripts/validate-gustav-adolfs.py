@@ -185,6 +185,12 @@ def main():
              f"Settings, the same for every day: {SETTINGS}. Station: "
              f"({station[0]}, {station[1]}) in EPSG:3006, {SENSOR_HEIGHT_M} m above the ground "
              f"patch under it (ground at {ground_z:.2f} m).", "",
+             "Hours: the measurements' hour h is paired with urbanray's step at h:00, which "
+             "takes the met file's row for the hour (h-1, h] (row `it` = h - 1) with the sun at "
+             "h - 0.5. That is the pairing under which the measured Kdown of hour h follows the "
+             "met file's row h - 1 (r^2 0.995); pairing hour h with row h would put the forcing "
+             "an hour late. Hours the station did not record (a Tmrt on 2006-08-01) are left "
+             "out.", "",
              "Bias is modelled minus measured; RMSE and R^2 over the day's measured hours.", "",
              "| day | hours | quantity | bias | RMSE | R^2 |", "|---|---:|---|---:|---:|---:|"]
     for day, rows in sorted(rows_by_day.items()):
