@@ -12,6 +12,7 @@
 #include "apps/urbanray/output_path.h"
 #include "apps/urbanray/progress_bar.h"
 #include "core/input_error.h"
+#include "core/joined.h"
 #include "core/physics_settings.h"
 #include "output/run_directory.h"
 #include "pipeline/run.h"
@@ -88,12 +89,10 @@ void add_run_command(CLI::App& app, CommandAction& action) {
       [options](std::int64_t count) { options->material_detail = count > 0; },
       "Split patches into one element per material of their building type's windows "
       "(overrides <settings material_detail>)");
-  std::string output_names;
-  for (const std::string& name : output::run_output_names())
-    output_names += (output_names.empty() ? "" : ",") + name;
-  command->add_option("--outputs", options->outputs,
-                      "Which files to write, comma-separated: " + output_names +
-                          " (default all; summary.json is always written)");
+  command->add_option(
+      "--outputs", options->outputs,
+      "Which files to write, comma-separated: " + joined(output::run_output_names(), ",") +
+          " (default all; summary.json is always written)");
   add_backend_option(*command, options->backend);
   command->callback([options, &action] {
     action = [options] {
@@ -103,9 +102,8 @@ void add_run_command(CLI::App& app, CommandAction& action) {
         const std::optional<output::RunOutputs> parsed =
             output::parse_run_outputs(options->outputs, unknown);
         if (!parsed) {
-          std::string valid;
-          for (const std::string& name : output::run_output_names()) valid += ", " + name;
-          throw InputError("--outputs: unknown output '" + unknown + "'; valid: summary" + valid);
+          throw InputError("--outputs: unknown output '" + unknown + "'; valid: summary, " +
+                           joined(output::run_output_names()));
         }
         outputs = *parsed;
       }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/joined.h"
 #include "core/number_parsing.h"
 #include "core/vec.h"
 
@@ -9,15 +10,6 @@ namespace urbanray {
 namespace {
 
 constexpr std::size_t kMaxValueInLabel = 40;
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string text;
-  for (const auto& name : names) {
-    if (!text.empty()) text += ", ";
-    text += name;
-  }
-  return text;
-}
 
 bool contains(const std::vector<std::string>& names, std::string_view name) {
   return std::find(names.begin(), names.end(), name) != names.end();

@@ -51,23 +51,36 @@ const scene::Terrain* terrain_of(const scene::Scene& scene) {
   return scene.ground ? scene.ground->terrain.get() : nullptr;
 }
 
+// Whether a footprint building stands on the ground (flat or terrain): its footprint is cut
+// out of the ground and its walls start there.
+bool stands_on_ground(const scene::Building& building) {
+  return building.base_height_m == building.ground_height_m;
+}
+
+// A ring of a hull polygon seen from above.
+std::vector<Vec2> seen_from_above(const std::vector<Vec3>& ring_m) {
+  std::vector<Vec2> ring;
+  ring.reserve(ring_m.size());
+  for (const Vec3& p : ring_m) ring.push_back({p.x, p.y});
+  return ring;
+}
+
 // The bottom edge of a wall from a to b of a building standing on a terrain: the terrain's
-// height above the base at points every half terrain spacing (exact for the terrain's planar
-// triangles up to that step), as face coordinates (u, v), from u = 0 to u = length. Heights
-// are kept below the wall's top; none when the terrain is flat along the whole wall.
+// height above the base along it (Terrain::heights_along, every half terrain spacing: exact
+// for the terrain's planar triangles up to that step), as face coordinates (u, v), from u = 0
+// to u = length. Heights are kept below the wall's top; none when the terrain is flat along
+// the whole wall.
 std::optional<std::vector<Vec2>> terrain_profile(const scene::Terrain& terrain,
                                                  const scene::Building& building, Vec2 a, Vec2 b,
                                                  double length_m) {
-  const double step_m = 0.5 * terrain.spacing_m();
-  const int steps = std::max(1, static_cast<int>(std::ceil(length_m / step_m)));
+  const std::vector<std::optional<double>> heights = terrain.heights_along(a, b);
+  const double steps = static_cast<double>(heights.size() - 1);
   std::vector<Vec2> profile;
-  profile.reserve(static_cast<std::size_t>(steps) + 1);
+  profile.reserve(heights.size());
   bool flat = true;
-  for (int k = 0; k <= steps; ++k) {
+  for (std::size_t k = 0; k < heights.size(); ++k) {
     const double s = static_cast<double>(k) / steps;
-    const double above_m =
-        terrain.height_at({a.x + (b.x - a.x) * s, a.y + (b.y - a.y) * s}).value_or(0.0) -
-        building.base_height_m;
+    const double above_m = heights[k].value_or(0.0) - building.base_height_m;
     // A wall is at least a millimetre tall everywhere, so its outline stays simple.
     const double v_m = std::clamp(above_m, 0.0, building.height_m - 1e-3);
     if (v_m > 1e-9) flat = false;
@@ -94,7 +107,7 @@ Face wall_face(const scene::Building& building, Vec2 a, Vec2 b,
   face.frame.origin = {a.x, a.y, building.base_height_m};
   face.extent_m = {length_m, building.height_m};
   std::optional<std::vector<Vec2>> bottom;
-  if (terrain != nullptr && building.base_height_m == building.ground_height_m) {
+  if (terrain != nullptr && stands_on_ground(building)) {
     bottom = terrain_profile(*terrain, building, a, b, length_m);
   }
   if (!bottom) {
@@ -296,15 +309,9 @@ Face ground_face(const scene::Scene& scene) {
     face.outline.excluded.push_back(std::move(ring));
     face.outline.excluded_region.push_back(region);
   };
-  auto flat = [](const std::vector<Vec3>& ring_m) {
-    std::vector<Vec2> ring;
-    ring.reserve(ring_m.size());
-    for (const Vec3& p : ring_m) ring.push_back({p.x, p.y});
-    return ring;
-  };
   std::uint32_t region = 0;
   for (const scene::Building& building : scene.buildings) {
-    if (building.base_height_m != 0.0) continue;
+    if (!stands_on_ground(building)) continue;
     if (building.hull.empty()) {
       exclude(building.footprint_m, region);
       for (const auto& hole : building.footprint_holes_m) exclude(hole, region);
@@ -313,8 +320,8 @@ Face ground_face(const scene::Scene& scene) {
     }
     for (const scene::HullPolygon& polygon : building.hull) {
       if (!is_floor_on_ground(scene, polygon)) continue;
-      exclude(flat(polygon.outer_m), region);
-      for (const auto& hole : polygon.holes_m) exclude(flat(hole), region);
+      exclude(seen_from_above(polygon.outer_m), region);
+      for (const auto& hole : polygon.holes_m) exclude(seen_from_above(hole), region);
       ++region;
     }
   }
@@ -334,23 +341,17 @@ Face ground_face(const scene::Scene& scene) {
 // from above.
 void add_terrain_ground_faces(const scene::Scene& scene, std::vector<Face>& faces) {
   const scene::Ground& ground = *scene.ground;
-  auto flat = [](const std::vector<Vec3>& ring_m) {
-    std::vector<Vec2> ring;
-    ring.reserve(ring_m.size());
-    for (const Vec3& p : ring_m) ring.push_back({p.x, p.y});
-    return ring;
-  };
   PlanarRegion footprints;
   for (const scene::Building& building : scene.buildings) {
     if (building.hull.empty()) {
-      if (building.base_height_m == building.ground_height_m)
+      if (stands_on_ground(building))
         footprints.push_back({building.footprint_m, building.footprint_holes_m});
       continue;
     }
     for (const scene::HullPolygon& polygon : building.hull) {
       if (!is_floor_on_ground(scene, polygon)) continue;
-      PolygonWithHoles floor{flat(polygon.outer_m), {}};
-      for (const auto& hole : polygon.holes_m) floor.holes.push_back(flat(hole));
+      PolygonWithHoles floor{seen_from_above(polygon.outer_m), {}};
+      for (const auto& hole : polygon.holes_m) floor.holes.push_back(seen_from_above(hole));
       footprints.push_back(std::move(floor));
     }
   }

@@ -7,6 +7,8 @@
 #include <optional>
 #include <unordered_map>
 
+#include "mesh/polygon.h"
+
 namespace urbanray::mesh {
 namespace {
 
@@ -59,16 +61,6 @@ std::vector<std::array<std::uint32_t, 3>> neighbours_of(const scene::Terrain& te
   return across;
 }
 
-double signed_area_of(const std::vector<Vec2>& ring) {
-  double twice = 0.0;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Vec2 a = ring[i] - ring[0];
-    const Vec2 b = ring[(i + 1) % ring.size()] - ring[0];
-    twice += a.x * b.y - b.x * a.y;
-  }
-  return 0.5 * twice;
-}
-
 // The outline, seen from above, of a piece made of neighbouring triangles: the edges that no
 // other triangle of the piece shares, chained into rings - exact, since neighbours share
 // their vertices, and far cheaper than a polygon union. Counter-clockwise triangles give a
@@ -103,7 +95,7 @@ std::optional<PolygonWithHoles> outline_of(const scene::Terrain& terrain,
       at = it->second;
       next.erase(it);
     } while (at != start);
-    if (signed_area_of(ring) > 0.0) {
+    if (signed_area(ring) > 0.0) {
       if (has_outer) return std::nullopt;
       polygon.outer = std::move(ring);
       has_outer = true;

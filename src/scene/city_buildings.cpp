@@ -129,10 +129,18 @@ int next_free_building_id(const std::vector<Building>& buildings) {
   return next;
 }
 
-Ground ground_around(const std::vector<Building>& buildings, const FileLocation& where) {
+Ground ground_over(const FileLocation& where, Vec2 lower_m, Vec2 upper_m) {
   Ground ground;
   ground.where = where;
   ground.material = materials::MaterialCatalog::builtin().default_ground();
+  ground.x0_m = lower_m.x;
+  ground.y0_m = lower_m.y;
+  ground.x1_m = upper_m.x;
+  ground.y1_m = upper_m.y;
+  return ground;
+}
+
+Ground ground_around(const std::vector<Building>& buildings, const FileLocation& where) {
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   // The margin: the tallest top above the lowest base (on the flat ground, the tallest
   // building's height).
@@ -160,11 +168,7 @@ Ground ground_around(const std::vector<Building>& buildings, const FileLocation&
     lowest_base_m = std::min(lowest_base_m, building.base_height_m);
   }
   const double margin_m = std::max(highest_top_m - lowest_base_m, 0.0);
-  ground.x0_m = x0 - margin_m;
-  ground.y0_m = y0 - margin_m;
-  ground.x1_m = x1 + margin_m;
-  ground.y1_m = y1 + margin_m;
-  return ground;
+  return ground_over(where, {x0 - margin_m, y0 - margin_m}, {x1 + margin_m, y1 + margin_m});
 }
 
 }  // namespace urbanray::scene

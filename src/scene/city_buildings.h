@@ -29,6 +29,10 @@ std::vector<Building> city_buildings(const CityModelDescription& city, int first
 // The first id after every building's: where the buildings a model or raster adds start.
 int next_free_building_id(const std::vector<Building>& buildings);
 
+// A ground of the default ground material (asphalt) over the rectangle [lower, upper], for
+// scenes whose data bring none (a model, rasters, a terrain).
+Ground ground_over(const FileLocation& where, Vec2 lower_m, Vec2 upper_m);
+
 // The ground a model given without a <ground> stands on: the buildings' bounding box with
 // a margin on every side of the highest top above the lowest base (on the flat ground, the
 // tallest building's height), at z = 0.

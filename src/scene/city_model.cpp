@@ -33,6 +33,8 @@ std::optional<GroundCoverType> ground_cover_type(std::string_view name) {
   return value_named(kGroundCoverNames, name);
 }
 
+std::vector<std::string> ground_cover_type_names() { return names_of(kGroundCoverNames); }
+
 std::vector<std::string> not_imported_warnings(const std::string& path,
                                                const std::map<std::string, std::size_t>& counts) {
   if (counts.empty()) return {};

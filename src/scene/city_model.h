@@ -52,6 +52,7 @@ enum class GroundCoverType : std::uint8_t {
 // Its CityJSON type name ("Road"), and the type of a name (none for other objects).
 std::string_view ground_cover_type_name(GroundCoverType type);
 std::optional<GroundCoverType> ground_cover_type(std::string_view name);
+std::vector<std::string> ground_cover_type_names();  // in the order of the enum
 
 // A ground cover: what the object covers seen from above, relative to reference_m, as the
 // valid polygons of its surfaces (they may overlap each other).

@@ -11,18 +11,11 @@
 
 #include "core/check.h"
 #include "core/input_error.h"
+#include "core/joined.h"
 #include "scene/material_lookup.h"
 
 namespace urbanray::scene {
 namespace {
-
-std::string valid_cover_types() {
-  std::string list;
-  for (const GroundCoverMaterial& entry : kGroundCoverMaterials) {
-    list += (list.empty() ? "" : ", ") + std::string(ground_cover_type_name(entry.type));
-  }
-  return list;
-}
 
 // The material of each type for one <city>: the defaults, then its <cover> entries.
 std::map<GroundCoverType, materials::MaterialId> cover_materials(const CityModelDescription& city,
@@ -37,7 +30,8 @@ std::map<GroundCoverType, materials::MaterialId> cover_materials(const CityModel
     const std::optional<GroundCoverType> type = ground_cover_type(entry.type.value);
     if (!type) {
       throw InputError(entry.type.where, entry.type.label + ": unknown ground cover type '" +
-                                             entry.type.value + "'; valid: " + valid_cover_types());
+                                             entry.type.value +
+                                             "'; valid: " + joined(ground_cover_type_names()));
     }
     materials[*type] = lookup_material(std::optional<Located<std::string>>(entry.material), ground);
   }

@@ -36,15 +36,15 @@ RasterGrid read_scene_raster(const SceneDescription& description,
                      name.label);
 }
 
-void adopt_raster_crs(Scene& scene, const RasterGrid& grid, const FileLocation& where,
-                      const std::string& label) {
-  if (grid.crs.empty()) return;
-  if (!scene.georeference.crs.empty() && scene.georeference.crs != grid.crs) {
-    throw InputError(where, label + ": the raster is in " + grid.crs +
+void adopt_crs(Scene& scene, const std::string& crs, const FileLocation& where,
+               const std::string& label, std::string_view what) {
+  if (crs.empty()) return;
+  if (!scene.georeference.crs.empty() && scene.georeference.crs != crs) {
+    throw InputError(where, label + ": the " + std::string(what) + " is in " + crs +
                                 " but the scene's data is in " + scene.georeference.crs +
                                 "; give all data in one coordinate reference system");
   }
-  scene.georeference.crs = grid.crs;
+  scene.georeference.crs = crs;
 }
 
 void add_raster_buildings(const SceneDescription& description, Scene& scene,
@@ -74,16 +74,10 @@ void add_raster_buildings(const SceneDescription& description, Scene& scene,
         raster_buildings(dsm, dem, land_cover ? &*land_cover : nullptr, options,
                          next_free_building_id(scene.buildings), raster.where, report);
     for (Building& building : buildings) scene.buildings.push_back(std::move(building));
-    adopt_raster_crs(scene, dsm, raster.where, raster.label);
+    adopt_crs(scene, dsm.crs, raster.where, raster.label, "raster");
     if (!scene.ground) {
-      Ground ground;
-      ground.where = raster.where;
-      ground.material = materials::MaterialCatalog::builtin().default_ground();
-      ground.x0_m = dsm.west_m;
-      ground.x1_m = dsm.east_m();
-      ground.y0_m = dsm.south_m();
-      ground.y1_m = dsm.north_m;
-      scene.ground = std::move(ground);
+      scene.ground =
+          ground_over(raster.where, {dsm.west_m, dsm.south_m()}, {dsm.east_m(), dsm.north_m});
     }
     if (raster.cdsm) {
       RasterGrid canopy = read_scene_raster(description, *raster.cdsm);
@@ -109,7 +103,7 @@ void add_land_cover(const SceneDescription& description, Scene& scene,
                      "buildings from a <raster> or a <city>");
   }
   const RasterGrid grid = read_scene_raster(description, landcover.raster);
-  adopt_raster_crs(scene, grid, landcover.where, "<landcover>");
+  adopt_crs(scene, grid.crs, landcover.where, "<landcover>", "raster");
 
   // Step 1: the class table, UMEP's defaults overridden by <class>.
   std::map<long, materials::MaterialId> material_of_class;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "scene/scene.h"
@@ -30,9 +31,10 @@ inline constexpr LandCoverClass kUmepLandCoverClasses[] = {{1, "paved", "asphalt
 // attribute when it is empty, missing or unreadable.
 RasterGrid read_scene_raster(const SceneDescription& description, const Located<std::string>& name);
 
-// The raster's CRS as the scene's; InputError at `where` when the scene's data is in another.
-void adopt_raster_crs(Scene& scene, const RasterGrid& grid, const FileLocation& where,
-                      const std::string& label);
+// `crs` (of a raster, a relief: `what`) as the scene's; nothing when it is empty. InputError
+// at `where` when the scene's data is in another.
+void adopt_crs(Scene& scene, const std::string& crs, const FileLocation& where,
+               const std::string& label, std::string_view what);
 
 // Adds the buildings of every <raster> (ids after the scene's), a ground over the first
 // raster's extent when the scene has none, its canopy DSM, and its CRS (which must agree with

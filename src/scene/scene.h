@@ -109,10 +109,11 @@ struct Building {
   BuildingAttributes attributes;
   double base_height_m = 0.0;
   double height_m = 0.0;  // > 0
-  // Where the ground meets the building: 0 on the flat ground; on a terrain, the lowest
-  // terrain height along its footprint. A footprint building with base_height_m ==
-  // ground_height_m stands on the ground (its footprint is cut out of it, its walls start at
-  // the terrain); its height_m is above that lowest point.
+  // Where the ground meets a footprint building: 0 on the flat ground; on a terrain, the
+  // lowest terrain height along its footprint. One with base_height_m == ground_height_m
+  // stands on the ground (its footprint is cut out of it, its walls start at the terrain);
+  // its height_m is above that lowest point. City buildings (hulls) keep 0: their floors on
+  // the ground say where they meet it.
   double ground_height_m = 0.0;
   // The roof's height in the data's own heights, when the source measures it (a raster
   // region's mean DSM height): on a terrain the building reaches it, its height_m measured

@@ -62,13 +62,6 @@ void Terrain::build_index() {
   bucket_rows_ = std::clamp(static_cast<int>(std::ceil(height_m / side_m)), 1, 4096);
   bucket_size_m_ = {width_m / bucket_columns_, height_m / bucket_rows_};
 
-  auto column_of = [&](double x) {
-    return std::clamp(static_cast<int>((x - lower_m_.x) / bucket_size_m_.x), 0,
-                      bucket_columns_ - 1);
-  };
-  auto row_of = [&](double y) {
-    return std::clamp(static_cast<int>((y - lower_m_.y) / bucket_size_m_.y), 0, bucket_rows_ - 1);
-  };
   // Counting sort of (bucket, triangle) pairs: two passes over the triangles' bucket ranges.
   const std::size_t buckets = static_cast<std::size_t>(bucket_columns_) * bucket_rows_;
   std::vector<std::uint32_t> count(buckets + 1, 0);
@@ -76,8 +69,10 @@ void Terrain::build_index() {
     const Vec3& a = vertices_m_[t[0]];
     const Vec3& b = vertices_m_[t[1]];
     const Vec3& c = vertices_m_[t[2]];
-    const int c0 = column_of(std::min({a.x, b.x, c.x})), c1 = column_of(std::max({a.x, b.x, c.x}));
-    const int r0 = row_of(std::min({a.y, b.y, c.y})), r1 = row_of(std::max({a.y, b.y, c.y}));
+    const int c0 = bucket_column(std::min({a.x, b.x, c.x}));
+    const int c1 = bucket_column(std::max({a.x, b.x, c.x}));
+    const int r0 = bucket_row(std::min({a.y, b.y, c.y}));
+    const int r1 = bucket_row(std::max({a.y, b.y, c.y}));
     for (int r = r0; r <= r1; ++r) {
       for (int col = c0; col <= c1; ++col)
         visit(static_cast<std::size_t>(r) * bucket_columns_ + col);
@@ -92,16 +87,22 @@ void Terrain::build_index() {
   }
 }
 
+int Terrain::bucket_column(double x_m) const {
+  return std::clamp(static_cast<int>((x_m - lower_m_.x) / bucket_size_m_.x), 0,
+                    bucket_columns_ - 1);
+}
+
+int Terrain::bucket_row(double y_m) const {
+  return std::clamp(static_cast<int>((y_m - lower_m_.y) / bucket_size_m_.y), 0, bucket_rows_ - 1);
+}
+
 std::optional<double> Terrain::height_at(Vec2 point_m) const {
   if (triangles_.empty() || !(point_m.x >= lower_m_.x && point_m.x <= upper_m_.x &&
                               point_m.y >= lower_m_.y && point_m.y <= upper_m_.y)) {
     return std::nullopt;
   }
-  const int column = std::clamp(static_cast<int>((point_m.x - lower_m_.x) / bucket_size_m_.x), 0,
-                                bucket_columns_ - 1);
-  const int row = std::clamp(static_cast<int>((point_m.y - lower_m_.y) / bucket_size_m_.y), 0,
-                             bucket_rows_ - 1);
-  const std::size_t bucket = static_cast<std::size_t>(row) * bucket_columns_ + column;
+  const std::size_t bucket =
+      static_cast<std::size_t>(bucket_row(point_m.y)) * bucket_columns_ + bucket_column(point_m.x);
   for (std::uint32_t k = bucket_start_[bucket]; k < bucket_start_[bucket + 1]; ++k) {
     const Triangle& t = triangles_[bucket_triangles_[k]];
     const Vec3& a = vertices_m_[t[0]];
@@ -123,20 +124,25 @@ std::optional<double> Terrain::height_at(Vec2 point_m) const {
   return std::nullopt;
 }
 
+std::vector<std::optional<double>> Terrain::heights_along(Vec2 a_m, Vec2 b_m) const {
+  const double step_m = 0.5 * spacing_m_;
+  const double length_m = std::hypot(b_m.x - a_m.x, b_m.y - a_m.y);
+  const int steps = step_m > 0.0 ? std::max(1, static_cast<int>(std::ceil(length_m / step_m))) : 1;
+  std::vector<std::optional<double>> heights;
+  heights.reserve(static_cast<std::size_t>(steps) + 1);
+  for (int k = 0; k <= steps; ++k) {
+    const double s = static_cast<double>(k) / steps;
+    heights.push_back(height_at({a_m.x + (b_m.x - a_m.x) * s, a_m.y + (b_m.y - a_m.y) * s}));
+  }
+  return heights;
+}
+
 std::optional<double> Terrain::lowest_along(std::span<const Vec2> ring_m) const {
   std::optional<double> lowest;
-  auto sample = [&](Vec2 p) {
-    if (const auto z = height_at(p)) lowest = lowest ? std::min(*lowest, *z) : *z;
-  };
-  const double step_m = 0.5 * spacing_m_;
   for (std::size_t i = 0; i < ring_m.size(); ++i) {
-    const Vec2 a = ring_m[i];
-    const Vec2 b = ring_m[(i + 1) % ring_m.size()];
-    const double length_m = std::hypot(b.x - a.x, b.y - a.y);
-    const int steps = step_m > 0.0 ? static_cast<int>(std::ceil(length_m / step_m)) : 1;
-    for (int k = 0; k < std::max(steps, 1); ++k) {
-      const double s = static_cast<double>(k) / std::max(steps, 1);
-      sample({a.x + (b.x - a.x) * s, a.y + (b.y - a.y) * s});
+    for (const std::optional<double>& z :
+         heights_along(ring_m[i], ring_m[(i + 1) % ring_m.size()])) {
+      if (z) lowest = lowest ? std::min(*lowest, *z) : *z;
     }
   }
   return lowest;

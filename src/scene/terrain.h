@@ -40,9 +40,14 @@ class Terrain {
   // (linear interpolation between its vertices). None outside every triangle.
   std::optional<double> height_at(Vec2 point_m) const;
 
-  // The lowest height of the terrain along a closed ring (its vertices and points every half
-  // spacing along its edges): where a building with this footprint meets the ground. None
-  // when no point of the ring is over the terrain.
+  // The heights along the segment a -> b at n + 1 evenly spaced points from a to b, n the
+  // fewest steps no longer than half the spacing (at least 1): the profile of the ground along
+  // a wall, none where a point is off the terrain.
+  std::vector<std::optional<double>> heights_along(Vec2 a_m, Vec2 b_m) const;
+
+  // The lowest height of the terrain along a closed ring (heights_along each edge): where a
+  // building with this footprint meets the ground. None when no point of the ring is over the
+  // terrain.
   std::optional<double> lowest_along(std::span<const Vec2> ring_m) const;
 
   // The same terrain with every vertex moved by `offset_m` (the scene's move to its local
@@ -51,6 +56,9 @@ class Terrain {
 
  private:
   void build_index();
+  // The bucket column and row holding x and y (clamped to the grid).
+  int bucket_column(double x_m) const;
+  int bucket_row(double y_m) const;
 
   std::vector<Vec3> vertices_m_;
   std::vector<Triangle> triangles_;

@@ -7,7 +7,7 @@
 #include <unordered_map>
 
 #include "core/input_error.h"
-#include "materials/material_catalog.h"
+#include "scene/city_buildings.h"
 #include "scene/raster_scene.h"
 
 namespace urbanray::scene {
@@ -57,18 +57,10 @@ void add_terrain(const SceneDescription& description, Scene& scene,
   std::shared_ptr<const Terrain> terrain;
   if (element.dem) {
     const RasterGrid dem = read_scene_raster(description, *element.dem);
-    adopt_raster_crs(scene, dem, element.where, "<terrain dem=...>");
+    adopt_crs(scene, dem.crs, element.where, "<terrain dem=...>", "raster");
     terrain = std::make_shared<Terrain>(terrain_from_dem(dem));
   } else {
-    if (!element.relief_crs.empty()) {
-      if (!scene.georeference.crs.empty() && scene.georeference.crs != element.relief_crs) {
-        throw InputError(element.where, "<terrain relief=...>: the relief is in " +
-                                            element.relief_crs + " but the scene's data is in " +
-                                            scene.georeference.crs +
-                                            "; give all data in one coordinate reference system");
-      }
-      scene.georeference.crs = element.relief_crs;
-    }
+    adopt_crs(scene, element.relief_crs, element.where, "<terrain relief=...>", "relief");
     terrain = std::make_shared<Terrain>(terrain_of_relief(element));
   }
   if (terrain->empty()) {
@@ -76,14 +68,7 @@ void add_terrain(const SceneDescription& description, Scene& scene,
                                         " has no triangles with an area seen from above");
   }
   if (!scene.ground) {
-    Ground ground;
-    ground.where = element.where;
-    ground.material = materials::MaterialCatalog::builtin().default_ground();
-    ground.x0_m = terrain->lower_m().x;
-    ground.y0_m = terrain->lower_m().y;
-    ground.x1_m = terrain->upper_m().x;
-    ground.y1_m = terrain->upper_m().y;
-    scene.ground = std::move(ground);
+    scene.ground = ground_over(element.where, terrain->lower_m(), terrain->upper_m());
   } else if (!(scene.ground->x0_m < terrain->upper_m().x &&
                terrain->lower_m().x < scene.ground->x1_m &&
                scene.ground->y0_m < terrain->upper_m().y &&
@@ -97,15 +82,15 @@ void add_terrain(const SceneDescription& description, Scene& scene,
 
   std::size_t off_terrain = 0;
   for (Building& building : scene.buildings) {
+    // A city building keeps the model's heights (its floors on the ground say where it meets
+    // the terrain); a footprint building's base is above the ground it stands on.
+    if (!building.hull.empty()) continue;
     const std::optional<double> lowest_m = terrain->lowest_along(building.footprint_m);
     if (!lowest_m) {
-      if (building.hull.empty()) ++off_terrain;
+      ++off_terrain;
       continue;
     }
     building.ground_height_m = *lowest_m;
-    // A city building keeps the model's heights; a footprint building's base is above the
-    // ground it stands on.
-    if (!building.hull.empty()) continue;
     building.base_height_m += *lowest_m;
     // A raster building keeps its roof where the DSM has it, however the ground slopes
     // under it (its cells' mean height above the DEM would put the roof lower on a slope).

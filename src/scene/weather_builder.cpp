@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/input_error.h"
+#include "core/joined.h"
 #include "scene/number_parsing.h"
 #include "scene/referenced_file.h"
 
@@ -78,12 +79,10 @@ sky::WeatherSource build_weather(const WeatherDescription& description,
   if (description.sky_emissivity) {
     const auto model = sky::clear_sky_emissivity_from_string(description.sky_emissivity->value);
     if (!model) {
-      std::string valid;
-      for (const std::string& name : sky::clear_sky_emissivity_names())
-        valid += (valid.empty() ? "" : ", ") + name;
       throw InputError(description.sky_emissivity->where,
                        description.sky_emissivity->label + ": unknown clear-sky emissivity '" +
-                           description.sky_emissivity->value + "'; valid: " + valid);
+                           description.sky_emissivity->value +
+                           "'; valid: " + joined(sky::clear_sky_emissivity_names()));
     }
     source.sky_emissivity = *model;
   }

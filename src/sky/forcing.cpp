@@ -20,7 +20,6 @@
 namespace urbanray::sky {
 namespace {
 
-constexpr double kKelvin = 273.15;
 constexpr double kPi = 3.14159265358979323846;
 
 // Standard-atmosphere pressure at an elevation, for the refraction correction when the file
@@ -165,9 +164,6 @@ std::vector<ForcingStep> compute_forcing(const Site& site, const SimulationPerio
   std::vector<ForcingStep> steps;
   const std::size_t count = period.step_count();
   steps.reserve(count);
-  std::vector<bool> measured_longwave;
-  std::vector<double> dew_points_C;
-  std::vector<StepCloud> clouds;
   if (source.kind == WeatherSourceKind::clear_sky) {
     for (std::size_t i = 0; i < count; ++i) {
       steps.push_back(
@@ -183,6 +179,10 @@ std::vector<ForcingStep> compute_forcing(const Site& site, const SimulationPerio
     if (warnings) warnings->push_back(std::move(gap));
   }
   warn_if_far(site, series, warnings);
+  // What completes the sky longwave once every step is known (below).
+  std::vector<bool> measured_longwave;
+  std::vector<double> dew_points_C;
+  std::vector<StepCloud> clouds;
   if (series.site.utc_offset_h && *series.site.utc_offset_h != site.utc_offset_h) {
     throw InputError(
         FileLocation{series.source, 1, 0},
